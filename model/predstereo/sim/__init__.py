@@ -1,0 +1,1 @@
+"""Simulation support: building and running cocotb benches, and the bus components they share."""

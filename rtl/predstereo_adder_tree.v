@@ -1,0 +1,64 @@
+// Binary adder tree: sums N_INPUTS unsigned operands in one pass.
+// Level l holds ceil(N_INPUTS / 2^l) partial sums, each one bit wider than
+// the level below, so no sum can overflow and no bit is wasted. An odd
+// operand out at a level passes up unchanged. Any level can be registered
+// (PIPE_MASK) to cut the critical path without changing the throughput.
+`default_nettype none
+
+module predstereo_adder_tree #(
+    parameter integer N_INPUTS  = 21,       // operands summed per clock
+    parameter integer IN_WIDTH  = 8,        // width of each unsigned operand
+    parameter [15:0]  PIPE_MASK = 16'h0000  // bit l set: register level l (0 = the operands)
+) (
+    input  wire                                        clk,
+    input  wire [N_INPUTS*IN_WIDTH-1:0]                operands,
+    output wire [IN_WIDTH+$clog2(N_INPUTS)-1:0]        sum
+);
+
+  localparam integer LEVELS = $clog2(N_INPUTS);
+
+  // With PIPE_MASK = 0 the tree is purely combinational and clk goes unused.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire unused_clk = clk;
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  genvar lvl, idx;
+  generate
+    for (lvl = 0; lvl <= LEVELS; lvl = lvl + 1) begin : g_level
+      localparam integer COUNT = (N_INPUTS + (1 << lvl) - 1) >> lvl;
+      localparam integer WIDTH = IN_WIDTH + lvl;
+      wire [COUNT*WIDTH-1:0] node;
+      wire [COUNT*WIDTH-1:0] node_out;
+
+      if (lvl == 0) begin : g_operands
+        assign node = operands;
+      end else begin : g_sums
+        localparam integer PREV_COUNT = (N_INPUTS + (1 << (lvl - 1)) - 1) >> (lvl - 1);
+        localparam integer PREV_WIDTH = WIDTH - 1;
+        for (idx = 0; idx < COUNT; idx = idx + 1) begin : g_node
+          if (2 * idx + 1 < PREV_COUNT) begin : g_add
+            assign node[idx*WIDTH +: WIDTH] =
+                {1'b0, g_level[lvl-1].node_out[(2*idx)*PREV_WIDTH +: PREV_WIDTH]} +
+                {1'b0, g_level[lvl-1].node_out[(2*idx+1)*PREV_WIDTH +: PREV_WIDTH]};
+          end else begin : g_pass
+            assign node[idx*WIDTH +: WIDTH] =
+                {1'b0, g_level[lvl-1].node_out[(2*idx)*PREV_WIDTH +: PREV_WIDTH]};
+          end
+        end
+      end
+
+      if (PIPE_MASK[lvl]) begin : g_reg
+        reg [COUNT*WIDTH-1:0] node_q;
+        always @(posedge clk) node_q <= node;
+        assign node_out = node_q;
+      end else begin : g_wire
+        assign node_out = node;
+      end
+    end
+  endgenerate
+
+  assign sum = g_level[LEVELS].node_out;
+
+endmodule
+
+`default_nettype wire

@@ -1,0 +1,237 @@
+// PredStereo feature datapath: an AXI4-Stream of 128-byte beats in, the four
+// features of SPEC section 3, N and the error flags out with a valid pulse.
+//
+// Pipeline: input register -> line checks, masking, adder and popcount
+// trees (TREE_PIPE levels registered) -> frame accumulators -> snapshot ->
+// finaliser. The stream runs at one beat per clock; tready falls only when a
+// finished frame would have to wait for a finaliser still busy with the
+// frame before (a frame shorter than the finaliser's ~173 clocks).
+`default_nettype none
+
+module predstereo_datapath #(
+    parameter         SQUARER     = "LUT",                     // squarer: "LUT" (product table) or "MUL"
+    parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
+    parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
+    parameter [15:0]  TREE_PIPE   = 16'h0020                   // adder-tree levels to register (bit 5: the sums)
+) (
+    input  wire                    clk,
+    input  wire                    rst,
+    input  wire [1023:0]           s_axis_tdata,
+    input  wire                    s_axis_tvalid,
+    output wire                    s_axis_tready,
+    input  wire                    s_axis_tlast,
+    output wire                    busy,
+    output wire                    feat_valid,
+    output wire [19:0]             feat_brightness_l,
+    output wire [19:0]             feat_dark_l,
+    output wire [19:0]             feat_brightness_r,
+    output wire [19:0]             feat_dark_r,
+    output wire [PIXEL_WIDTH-1:0]  feat_pixels,
+    output wire                    feat_proto_error,
+    output wire                    feat_overflow
+);
+
+  localparam integer PIXELS_PER_LINE = 21;
+  localparam integer LINE_BITS       = 512;
+  localparam integer DATA_BITS       = 3 * PIXELS_PER_LINE * 8;
+  localparam integer SUM_WIDTH       = 8 + $clog2(PIXELS_PER_LINE);
+  localparam integer COUNT_WIDTH     = 1 + $clog2(PIXELS_PER_LINE);
+
+  function integer pipe_depth(input [15:0] mask, input integer levels);
+    integer level;
+    begin
+      pipe_depth = 0;
+      for (level = 0; level <= levels; level = level + 1) pipe_depth = pipe_depth + mask[level];
+    end
+  endfunction
+  localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
+
+  // ---------------------------------------------------------------- input
+  reg  [1023:0] beat_q;
+  reg           beat_valid_q;
+  reg           beat_last_q;
+  reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
+  reg           frame_open_q;
+
+  wire finaliser_free;
+  wire handover;
+  // Two finished frames can be held (pipeline or accumulators, and the
+  // snapshot); a third waits at the input.
+  assign s_axis_tready = (pending_q == 2'd0) || (pending_q == 2'd1 && finaliser_free);
+  wire   beat_in       = s_axis_tvalid && s_axis_tready;
+  wire   last_in       = beat_in && s_axis_tlast;
+
+  always @(posedge clk) begin
+    if (rst) begin
+      beat_valid_q <= 1'b0;
+      beat_last_q  <= 1'b0;
+      pending_q    <= 2'd0;
+      frame_open_q <= 1'b0;
+    end else begin
+      beat_valid_q <= beat_in;
+      beat_last_q  <= s_axis_tlast;
+      pending_q    <= pending_q + {1'b0, last_in} - {1'b0, handover};
+      if (beat_in) frame_open_q <= !s_axis_tlast;
+    end
+  end
+
+  always @(posedge clk) begin
+    if (beat_in) beat_q <= s_axis_tdata;
+  end
+
+  // ----------------------------------------------------------- line stage
+  wire [4:0]                 line_pixels;
+  wire [PIXELS_PER_LINE-1:0] slot_valid;
+  wire                       line_proto_error;
+
+  predstereo_line_decode #(
+      .PIXELS_PER_LINE(PIXELS_PER_LINE)
+  ) u_decode (
+      .status_l   (beat_q[LINE_BITS-1 -: 8]),
+      .status_r   (beat_q[2*LINE_BITS-1 -: 8]),
+      .last       (beat_last_q),
+      .pixel_count(line_pixels),
+      .slot_valid (slot_valid),
+      .proto_error(line_proto_error)
+  );
+
+  wire [SUM_WIDTH-1:0]   l_red, l_green, l_blue, r_red, r_green, r_blue;
+  wire [COUNT_WIDTH-1:0] l_dark, r_dark;
+
+  predstereo_line_stats #(
+      .PIXELS_PER_LINE(PIXELS_PER_LINE),
+      .TREE_PIPE      (TREE_PIPE)
+  ) u_stats_l (
+      .clk       (clk),
+      .channels  (beat_q[0 +: DATA_BITS]),
+      .slot_valid(slot_valid),
+      .sum_red   (l_red),
+      .sum_green (l_green),
+      .sum_blue  (l_blue),
+      .dark_count(l_dark)
+  );
+
+  predstereo_line_stats #(
+      .PIXELS_PER_LINE(PIXELS_PER_LINE),
+      .TREE_PIPE      (TREE_PIPE)
+  ) u_stats_r (
+      .clk       (clk),
+      .channels  (beat_q[LINE_BITS +: DATA_BITS]),
+      .slot_valid(slot_valid),
+      .sum_red   (r_red),
+      .sum_green (r_green),
+      .sum_blue  (r_blue),
+      .dark_count(r_dark)
+  );
+
+  wire       tree_valid, tree_last, tree_proto_error;
+  wire [4:0] tree_pixels;
+
+  predstereo_delay #(
+      .WIDTH(8),
+      .DEPTH(TREE_LATENCY)
+  ) u_side (
+      .clk     (clk),
+      .rst     (rst),
+      .in_bits ({beat_valid_q, beat_last_q, line_proto_error, line_pixels}),
+      .out_bits({tree_valid, tree_last, tree_proto_error, tree_pixels})
+  );
+
+  // --------------------------------------------------------- accumulators
+  wire                   finaliser_busy;
+  wire                   finaliser_start;
+  wire [PIXEL_WIDTH-1:0] snap_pixels, snap_l_dark, snap_r_dark;
+  wire [PIXEL_WIDTH+7:0] snap_l_red, snap_l_green, snap_l_blue, snap_r_red, snap_r_green, snap_r_blue;
+  wire                   snap_proto_error, snap_overflow;
+
+  predstereo_frame_acc #(
+      .PIXEL_WIDTH(PIXEL_WIDTH),
+      .LINE_WIDTH (SUM_WIDTH),
+      .COUNT_WIDTH(COUNT_WIDTH)
+  ) u_acc (
+      .clk             (clk),
+      .rst             (rst),
+      .line_valid      (tree_valid),
+      .line_last       (tree_last),
+      .line_proto_error(tree_proto_error),
+      .line_pixels     ({1'b0, tree_pixels}),
+      .line_l_red      (l_red),
+      .line_l_green    (l_green),
+      .line_l_blue     (l_blue),
+      .line_l_dark     (l_dark),
+      .line_r_red      (r_red),
+      .line_r_green    (r_green),
+      .line_r_blue     (r_blue),
+      .line_r_dark     (r_dark),
+      .finaliser_busy  (finaliser_busy),
+      .finaliser_free  (finaliser_free),
+      .handover        (handover),
+      .finaliser_start (finaliser_start),
+      .snap_pixels     (snap_pixels),
+      .snap_l_red      (snap_l_red),
+      .snap_l_green    (snap_l_green),
+      .snap_l_blue     (snap_l_blue),
+      .snap_l_dark     (snap_l_dark),
+      .snap_r_red      (snap_r_red),
+      .snap_r_green    (snap_r_green),
+      .snap_r_blue     (snap_r_blue),
+      .snap_r_dark     (snap_r_dark),
+      .snap_proto_error(snap_proto_error),
+      .snap_overflow   (snap_overflow)
+  );
+
+  // ------------------------------------------------------------ finaliser
+  wire finaliser_done;
+
+  predstereo_finaliser #(
+      .PIXEL_WIDTH(PIXEL_WIDTH),
+      .SQUARER    (SQUARER),
+      .ROM_FILE   (ROM_FILE)
+  ) u_finaliser (
+      .clk         (clk),
+      .rst         (rst),
+      .start       (finaliser_start),
+      .pixels      (snap_pixels),
+      .sum_l_red   (snap_l_red),
+      .sum_l_green (snap_l_green),
+      .sum_l_blue  (snap_l_blue),
+      .dark_l      (snap_l_dark),
+      .sum_r_red   (snap_r_red),
+      .sum_r_green (snap_r_green),
+      .sum_r_blue  (snap_r_blue),
+      .dark_r      (snap_r_dark),
+      .busy        (finaliser_busy),
+      .done        (finaliser_done),
+      .brightness_l(feat_brightness_l),
+      .dark_share_l(feat_dark_l),
+      .brightness_r(feat_brightness_r),
+      .dark_share_r(feat_dark_r)
+  );
+
+  // The snapshot can be refilled on the clock after `done`: latch its
+  // frame-level fields together with the features.
+  reg [PIXEL_WIDTH-1:0] pixels_q;
+  reg                   proto_error_q, overflow_q;
+  always @(posedge clk) begin
+    if (finaliser_done) begin
+      pixels_q      <= snap_pixels;
+      proto_error_q <= snap_proto_error;
+      overflow_q    <= snap_overflow;
+    end
+  end
+
+  reg valid_q;
+  always @(posedge clk) begin
+    if (rst) valid_q <= 1'b0;
+    else     valid_q <= finaliser_done;
+  end
+
+  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid_q;
+  assign feat_valid       = valid_q;
+  assign feat_pixels      = pixels_q;
+  assign feat_proto_error = proto_error_q;
+  assign feat_overflow    = overflow_q;
+
+endmodule
+
+`default_nettype wire
