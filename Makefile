@@ -5,7 +5,7 @@ PYTHON   ?= python3
 VENV     ?= .venv
 PY       := $(VENV)/bin/python
 STAMP    := $(VENV)/.installed
-SIM      ?= icarus
+SIM      ?= verilator
 LEFT     ?=
 RIGHT    ?=
 PYTEST_ARGS ?=
@@ -28,7 +28,7 @@ $(STAMP): pyproject.toml
 check-icarus:
 	@command -v iverilog >/dev/null 2>&1 || { echo "error: Icarus Verilog (iverilog) not found; install it with: sudo apt-get install -y iverilog"; exit 1; }
 
-sim: $(STAMP) check-icarus
+sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
 	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
 
 test: $(STAMP) check-icarus
@@ -37,10 +37,13 @@ test: $(STAMP) check-icarus
 test-all: $(STAMP) check-icarus
 	$(VENV_ENV) $(PY) -m pytest $(PYTEST_ARGS)
 
+# Every module as a top, then the datapath in its other parameter settings.
 lint: $(STAMP)
-	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath $(RTL)
 	@for f in $(RTL); do m=$$(basename $$f .v); \
 	  $(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module $$m $(RTL) || exit 1; done
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GSQUARER='"MUL"' $(RTL)
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GTREE_PIPE="16'h0" -GPIXEL_WIDTH=10 $(RTL)
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GTREE_PIPE="16'h3f" $(RTL)
 	$(PY) -m ruff check model tb scripts
 	@echo "lint clean"
 

@@ -22,7 +22,7 @@ module predstereo_adder_tree #(
   wire unused_clk = clk;
   /* verilator lint_on UNUSEDSIGNAL */
 
-  genvar lvl, idx;
+  genvar lvl;
   generate
     for (lvl = 0; lvl <= LEVELS; lvl = lvl + 1) begin : g_level
       localparam integer COUNT = (N_INPUTS + (1 << lvl) - 1) >> lvl;
@@ -35,16 +35,21 @@ module predstereo_adder_tree #(
       end else begin : g_sums
         localparam integer PREV_COUNT = (N_INPUTS + (1 << (lvl - 1)) - 1) >> (lvl - 1);
         localparam integer PREV_WIDTH = WIDTH - 1;
-        for (idx = 0; idx < COUNT; idx = idx + 1) begin : g_node
-          if (2 * idx + 1 < PREV_COUNT) begin : g_add
-            assign node[idx*WIDTH +: WIDTH] =
-                {1'b0, g_level[lvl-1].node_out[(2*idx)*PREV_WIDTH +: PREV_WIDTH]} +
-                {1'b0, g_level[lvl-1].node_out[(2*idx+1)*PREV_WIDTH +: PREV_WIDTH]};
-          end else begin : g_pass
-            assign node[idx*WIDTH +: WIDTH] =
-                {1'b0, g_level[lvl-1].node_out[(2*idx)*PREV_WIDTH +: PREV_WIDTH]};
+        wire [PREV_COUNT*PREV_WIDTH-1:0] below = g_level[lvl-1].node_out;
+        // One process per level, not one per node: same adders, far fewer
+        // events for an event-driven simulator such as Icarus.
+        reg  [COUNT*WIDTH-1:0] sums;
+        integer k;
+        always @(*) begin
+          for (k = 0; k < COUNT; k = k + 1) begin
+            if (2 * k + 1 < PREV_COUNT)
+              sums[k*WIDTH +: WIDTH] = {1'b0, below[(2*k)*PREV_WIDTH +: PREV_WIDTH]} +
+                                       {1'b0, below[(2*k+1)*PREV_WIDTH +: PREV_WIDTH]};
+            else
+              sums[k*WIDTH +: WIDTH] = {1'b0, below[(2*k)*PREV_WIDTH +: PREV_WIDTH]};
           end
         end
+        assign node = sums;
       end
 
       if (PIPE_MASK[lvl]) begin : g_reg

@@ -14,6 +14,10 @@ module predstereo_delay #(
 
   generate
     if (DEPTH == 0) begin : g_wire
+      // No stages: clk and rst go unused.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire unused_clock = clk ^ rst;
+      /* verilator lint_on UNUSEDSIGNAL */
       assign out_bits = in_bits;
     end else begin : g_stages
       reg [WIDTH-1:0] stage_q [0:DEPTH-1];

@@ -15,11 +15,14 @@ from predstereo.sim.runner import run_bench
 BENCH_ONLY = {"FULL_KINDS"}
 
 
+def with_product_table(params: dict[str, Any], mode: str) -> dict[str, Any]:
+    """The product table's absolute path, for a squarer in the table mode."""
+    return {**params, "ROM_FILE": str(PRODUCT_MEM)} if mode == "LUT" else dict(params)
+
+
 def bench_parameters(**params: Any) -> dict[str, Any]:
-    """Module parameters with the product table's absolute path filled in."""
-    if params.get("SQUARER", "LUT") == "LUT" and "SQUARER" in params:
-        params.setdefault("ROM_FILE", str(PRODUCT_MEM))
-    return params
+    """Datapath parameters, with the product table filled in when SQUARER is "LUT"."""
+    return with_product_table(params, params.get("SQUARER", "LUT"))
 
 
 def run(toplevel: str, bench_file: str, sim: str, params: dict[str, Any] | None = None,

@@ -40,7 +40,8 @@ def load_rgb(path: str | Path) -> np.ndarray:
 def check_pair(left: np.ndarray, right: np.ndarray, names: tuple[str, str] = ("left", "right")) -> None:
     if left.shape != right.shape:
         raise InputError(
-            f"{names[0]} is {left.shape[1]}x{left.shape[0]} but {names[1]} is {right.shape[1]}x{right.shape[0]}; a stereo pair must be one size"
+            f"{names[0]} is {left.shape[1]}x{left.shape[0]} but {names[1]} is {right.shape[1]}x{right.shape[0]}; "
+            "a stereo pair must be one size"
         )
     pixels = left.shape[0] * left.shape[1]
     if pixels == 0:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import cocotb
 import numpy as np
 import pytest
-
 from predstereo.sim.axis import random_idle
 from predstereo.sim.bench import bench_params
 from predstereo.sim.datapath import DatapathTB
@@ -18,7 +17,6 @@ from predstereo.sim.stimulus import (
     with_protocol_error,
 )
 from predstereo.stream import Stream, concat, pack_pair
-
 from tb_support import bench_parameters, run
 
 FULL_SIZE = (375, 1242)

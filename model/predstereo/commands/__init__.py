@@ -1,0 +1,1 @@
+"""One module per `predstereo` subcommand, each with `register(subparsers)`."""

@@ -1,0 +1,34 @@
+"""`predstereo features`: the four integer features of a pair, beside the paper's float ones."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from ..features import pair_features
+from ..reference import brightness_of, dark_percent_of, float_features
+from .pair_args import add_pair_options, read_pair
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    parser = commands.add_parser("features", help="compute B_L, K_L, B_R, K_R and N of a stereo pair")
+    add_pair_options(parser, required=True)
+    parser.add_argument("--json", action="store_true", help="print B_L, K_L, B_R, K_R and N as JSON")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    left, right, _ = read_pair(args)
+    feats = pair_features(left, right)
+    if args.json:
+        print(json.dumps({"B_L": feats.B_L, "K_L": feats.K_L, "B_R": feats.B_R, "K_R": feats.K_R, "N": feats.N}))
+        return 0
+    print(f"{'image':<6} {'B':>8} {'brightness':>10} {'(float)':>8}   {'K':>7} {'dark %':>7} {'(float)':>8}")
+    for name, b, k, image in (("left", feats.B_L, feats.K_L, left), ("right", feats.B_R, feats.K_R, right)):
+        ref = float_features(image)
+        print(
+            f"{name:<6} {b:>8} {brightness_of(b):>10.3f} {ref.brightness:>8.3f}   "
+            f"{k:>7} {dark_percent_of(k):>7.3f} {ref.dark_percent:>8.3f}"
+        )
+    print(f"N = {feats.N} pixels ({left.shape[1]}x{left.shape[0]})")
+    return 0

@@ -1,0 +1,110 @@
+"""The command line as a user meets it: results, and one clear line for every bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from predstereo.features import pair_features
+from predstereo.imageio import load_rgb
+from predstereo.reference import float_features
+
+
+def predstereo(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "predstereo", *args], capture_output=True, text=True, timeout=600)
+
+
+def write_rgb(path: Path, rgb: np.ndarray) -> Path:
+    assert cv2.imwrite(str(path), rgb[..., ::-1].copy() if rgb.ndim == 3 and rgb.shape[2] == 3 else rgb)
+    return path
+
+
+@pytest.fixture
+def pair(tmp_path: Path) -> tuple[Path, Path, np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(3)
+    left = rng.integers(0, 256, (30, 41, 3), dtype=np.uint8)
+    right = rng.integers(0, 40, (30, 41, 3), dtype=np.uint8)
+    return write_rgb(tmp_path / "l.png", left), write_rgb(tmp_path / "r.png", right), left, right
+
+
+def test_features_json_has_exactly_the_spec_keys(pair: tuple) -> None:
+    left_path, right_path, left, right = pair
+    done = predstereo("features", "--left", str(left_path), "--right", str(right_path), "--json")
+    assert done.returncode == 0, done.stderr
+    got = json.loads(done.stdout)
+    assert list(got) == ["B_L", "K_L", "B_R", "K_R", "N"]
+    f = pair_features(left, right)
+    assert got == {"B_L": f.B_L, "K_L": f.K_L, "B_R": f.B_R, "K_R": f.K_R, "N": f.N}
+
+
+def test_features_text_shows_float_values(pair: tuple) -> None:
+    left_path, right_path, left, _ = pair
+    done = predstereo("features", "--left", str(left_path), "--right", str(right_path))
+    assert done.returncode == 0
+    assert f"{float_features(left).brightness:.3f}" in done.stdout and "N = 1230 pixels" in done.stdout
+
+
+@pytest.mark.parametrize("suffix", [".png", ".jpg", ".ppm"])
+def test_loads_png_jpeg_ppm_as_rgb(tmp_path: Path, suffix: str) -> None:
+    rgb = np.zeros((8, 8, 3), np.uint8)
+    rgb[..., 0] = 200  # pure red: survives JPEG well enough to tell R from B
+    image = load_rgb(write_rgb(tmp_path / f"red{suffix}", rgb))
+    assert image.shape == (8, 8, 3) and image[..., 0].min() > 180 and image[..., 2].max() < 30
+
+
+def bad_inputs(tmp_path: Path) -> dict[str, tuple[Path, Path, str]]:
+    good = write_rgb(tmp_path / "good.png", np.zeros((4, 4, 3), np.uint8))
+    other = write_rgb(tmp_path / "other.png", np.zeros((4, 5, 3), np.uint8))
+    gray = write_rgb(tmp_path / "gray.png", np.zeros((4, 4), np.uint8))
+    deep = write_rgb(tmp_path / "deep.png", np.zeros((4, 4, 3), np.uint16))
+    alpha = tmp_path / "alpha.png"
+    cv2.imwrite(str(alpha), np.zeros((4, 4, 4), np.uint8))
+    text = tmp_path / "text.png"
+    text.write_text("not an image")
+    empty = tmp_path / "empty.png"
+    empty.write_bytes(b"")
+    huge = write_rgb(tmp_path / "huge.png", np.zeros((4097, 4096, 3), np.uint8))
+    return {
+        "missing": (tmp_path / "nope.png", good, "no such file"),
+        "unreadable": (text, good, "not a readable image"),
+        "empty": (empty, good, "empty"),
+        "grayscale": (gray, good, "grayscale"),
+        "16-bit": (deep, good, "uint16"),
+        "alpha": (alpha, good, "alpha"),
+        "sizes": (good, other, "one size"),
+        "too many pixels": (huge, huge, "2^24-1"),
+    }
+
+
+def test_bad_input_gets_one_line_and_exit_2(tmp_path: Path) -> None:
+    for name, (left, right, words) in bad_inputs(tmp_path).items():
+        done = predstereo("features", "--left", str(left), "--right", str(right))
+        assert done.returncode == 2, name
+        lines = done.stderr.strip().splitlines()
+        assert len(lines) == 1 and "Traceback" not in done.stderr, f"{name}: {done.stderr}"
+        assert words in lines[0], f"{name}: {lines[0]}"
+        assert done.stdout == ""
+
+
+def test_only_one_of_left_and_right(tmp_path: Path) -> None:
+    good = write_rgb(tmp_path / "good.png", np.zeros((4, 4, 3), np.uint8))
+    done = predstereo("sim", "--left", str(good))
+    assert done.returncode == 2 and "both --left and --right" in done.stderr
+
+
+@pytest.mark.parametrize("sim", ["icarus", "verilator"])
+def test_sim_matches_the_model(pair: tuple, sim: str) -> None:
+    left_path, right_path, left, right = pair
+    done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--sim", sim, "--json")
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout)
+    assert report["match"] is True and report["results_out"] == 1
+    f = pair_features(left, right)
+    assert report["rtl"]["B_L"] == f.B_L and report["rtl"]["K_R"] == f.K_R
+    assert report["frame_clocks"] == report["beats"] == -(-30 * 41 // 21)
+    assert 0 < report["latency"] <= 512

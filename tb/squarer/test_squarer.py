@@ -1,0 +1,53 @@
+"""predstereo_squarer, both modes, over all 65536 inputs, against the product-table model and a**2."""
+
+from __future__ import annotations
+
+from collections import deque
+
+import cocotb
+import numpy as np
+import pytest
+from cocotb.triggers import FallingEdge
+from predstereo.sim.bench import cycle, start_clock_and_reset
+from predstereo.sim.runner import SIMULATORS
+from predstereo.squarer import lut_square
+from tb_support import run, with_product_table
+
+LATENCY = 4
+SPACING = 4
+
+
+@cocotb.test(timeout_time=100, timeout_unit="sec")
+async def every_input(dut: object) -> None:
+    operands = np.arange(1 << 16)
+    expected = lut_square(operands)
+    assert np.array_equal(expected, operands.astype(np.int64) ** 2), "the three-lookup model itself is wrong"
+    dut.start.value = 0
+    dut.operand.value = 0
+    await start_clock_and_reset(dut)
+    pending: deque[tuple[int, int]] = deque()
+    checked = 0
+    next_operand = 0
+    while checked < operands.size:
+        if next_operand < operands.size and cycle() % SPACING == 0:
+            dut.start.value = 1
+            dut.operand.value = next_operand
+            # The operand is taken at the next rising edge; the square follows LATENCY edges later.
+            pending.append((next_operand, cycle() + 1 + LATENCY))
+            next_operand += 1
+        else:
+            dut.start.value = 0
+        await FallingEdge(dut.clk)
+        if int(dut.done.value):
+            operand, due = pending.popleft()
+            assert cycle() == due, f"{operand}: done at clock {cycle()}, expected {due}"
+            got = int(dut.square.value)
+            assert got == int(expected[operand]), f"{operand}^2: {got} != {int(expected[operand])}"
+            checked += 1
+    assert not pending
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("mode", ["LUT", "MUL"])
+def test_squarer(sim: str, mode: str) -> None:
+    run("predstereo_squarer", __file__, sim, with_product_table({"MODE": mode}, mode))
