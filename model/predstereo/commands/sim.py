@@ -13,7 +13,7 @@ from ..errors import InputError
 from ..features import stream_features
 from ..paths import BUILD_DIR, PRODUCT_MEM
 from ..sim.datapath_run import INPUT_ENV, OUTPUT_ENV
-from ..sim.runner import SIMULATORS, check_simulator, run_bench
+from ..sim.runner import SIMULATORS, build_dir_for, check_simulator, run_bench, waves_requested
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
 
@@ -51,6 +51,10 @@ def simulate(stream_beats: np.ndarray, stream_last: np.ndarray, sim: str, square
         )
     except (SystemExit, RuntimeError) as error:
         raise InputError(f"the {sim} simulation failed ({error}); its log is in {BUILD_DIR / 'sim' / 'predstereo_datapath'}") from None
+    if waves_requested():
+        folder = build_dir_for("predstereo_datapath", sim, params, True)
+        waves = folder / ("predstereo_datapath.fst" if sim == "icarus" else "dump.vcd")
+        print(f"waves: {waves}", file=sys.stderr)
     if not report_file.exists():
         raise InputError(f"the {sim} simulation wrote no report; see the sim.log files under {BUILD_DIR / 'sim'}")
     return json.loads(report_file.read_text())
