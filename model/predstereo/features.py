@@ -109,9 +109,9 @@ def line_stats(beats: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.nda
     valid = slots[None, :] < count[:, None]
     lines = np.stack([beats[:, :LINE_BYTES], beats[:, LINE_BYTES:]], axis=1)
     channels = lines[:, :, : 3 * PIXELS_PER_LINE].reshape(-1, 2, 3, PIXELS_PER_LINE)
-    masked = np.where(valid[:, None, None, :], channels, 0).astype(np.int64)
+    masked = np.where(valid[:, None, None, :], channels, 0).astype(np.int16)  # 21 * 255 fits
     dark = (channels.max(axis=2) <= DARK_LEVEL) & valid[:, None, :]
-    return masked.sum(axis=3), dark.sum(axis=2).astype(np.int64)
+    return masked.sum(axis=3, dtype=np.int64), dark.sum(axis=2, dtype=np.int64)
 
 
 def stream_features(stream: Stream, pixel_count_width: int = PIXEL_COUNT_WIDTH) -> list[FrameFeatures]:

@@ -171,6 +171,14 @@ def test_datapath_full_size(sim: str) -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("sim", SIMULATORS)
 def test_datapath_full_size_sweep(sim: str) -> None:
-    """Full-size frames of every kind, and overflow at the real 24-bit width."""
+    """Full-size frames of every kind."""
     params = bench_parameters(SQUARER="LUT", FULL_KINDS=["black", "white", "dark", "random", "mixed"])
-    run("predstereo_datapath", __file__, sim, params, testcase=["full_size_frames", "overflow"])
+    run("predstereo_datapath", __file__, sim, params, testcase=["full_size_frames"])
+
+
+@pytest.mark.slow
+def test_datapath_overflow_24_bits() -> None:
+    """Overflow at SPEC's 24-bit width: six frames of about 800,000 beats each.
+    Verilator only: Icarus needs about 1 ms a clock on this design, 80 minutes
+    here; the same RTL overflows at 10 bits on both simulators in make test."""
+    run("predstereo_datapath", __file__, "verilator", bench_parameters(SQUARER="MUL"), testcase=["overflow"])
