@@ -1,0 +1,213 @@
+// APB3 register file of SPEC section 5. One-clock accesses (pready is
+// always high); unmapped or unaligned addresses read 0 and raise pslverr;
+// writes to read-only registers are ignored. Tree registers reset to the
+// contents of the four init files. A soft reset (CTRL bit 2) clears the
+// status, counters and last-result registers but keeps the configuration
+// (CTRL, CONF_MIN, both trees), so a host can recover the stream without
+// reprogramming.
+`default_nettype none
+
+module predstereo_regs #(
+    parameter [31:0] VERSION          = 32'h0001_0000,             // {major, minor, patch[15:0]}: 0.1.0
+    parameter        SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",  // 31 words {9'b0, feature, threshold}
+    parameter        SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem", // 32 labels
+    parameter        CONF_NODES_FILE  = "rtl/init/conf_nodes.mem", // 31 words
+    parameter        CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem" // 32 confidences
+) (
+    input  wire          clk,
+    input  wire          rst,
+    // APB3 slave
+    input  wire          psel,
+    input  wire          penable,
+    input  wire          pwrite,
+    input  wire [11:0]   paddr,
+    input  wire [31:0]   pwdata,
+    output reg  [31:0]   prdata,
+    output wire          pready,
+    output wire          pslverr,
+    // Results of the block
+    input  wire          result_valid,
+    input  wire          result_label,
+    input  wire [7:0]    result_conf,
+    input  wire          result_low_conf,
+    input  wire          result_proto_error,
+    input  wire          result_overflow,
+    input  wire [23:0]   result_pixels,
+    input  wire [79:0]   result_features,
+    input  wire          busy,
+    // Configuration
+    output wire          enable,
+    output wire          irq,
+    output wire          soft_reset,
+    output wire [7:0]    conf_min,
+    output wire [712:0]  sel_nodes,
+    output wire [31:0]   sel_leaves,
+    output wire [712:0]  conf_nodes,
+    output wire [255:0]  conf_leaves
+);
+
+  localparam [31:0] ID = 32'h5053_5452;  // "PSTR"
+
+  // Reset images of the tree registers, read from the init files.
+  reg [31:0] sel_node_init   [0:30];
+  reg [7:0]  sel_leaf_init   [0:31];
+  reg [31:0] conf_node_init  [0:30];
+  reg [7:0]  conf_leaf_init  [0:31];
+  initial begin
+    $readmemh(SEL_NODES_FILE, sel_node_init);
+    $readmemh(SEL_LEAVES_FILE, sel_leaf_init);
+    $readmemh(CONF_NODES_FILE, conf_node_init);
+    $readmemh(CONF_LEAVES_FILE, conf_leaf_init);
+  end
+
+  reg [22:0] sel_node_q  [0:30];
+  reg        sel_leaf_q  [0:31];
+  reg [22:0] conf_node_q [0:30];
+  reg [7:0]  conf_leaf_q [0:31];
+
+  reg        enable_q, irq_enable_q, soft_reset_q;
+  reg        ready_q, proto_q, overflow_q;
+  reg [7:0]  conf_min_q;
+  reg [31:0] frame_count_q;
+  reg [17:0] result_q;
+  reg [23:0] pixels_q;
+  reg [79:0] features_q;
+
+  // ------------------------------------------------------------ decoding
+  wire       access  = psel && penable;
+  wire       write   = access && pwrite;
+  wire [9:0] word    = paddr[11:2];
+  wire       aligned = (paddr[1:0] == 2'b00);
+
+  wire in_regs      = aligned && (word <= 10'd11);
+  wire in_sel_node  = aligned && (word >= 10'd64)  && (word <= 10'd94);
+  wire in_sel_leaf  = aligned && (word >= 10'd96)  && (word <= 10'd127);
+  wire in_conf_node = aligned && (word >= 10'd128) && (word <= 10'd158);
+  wire in_conf_leaf = aligned && (word >= 10'd160) && (word <= 10'd191);
+  wire mapped       = in_regs || in_sel_node || in_sel_leaf || in_conf_node || in_conf_leaf;
+
+  wire [4:0] slot = word[4:0];  // index within a 32-word tree bank
+
+  // No register is wider than 23 bits.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire [8:0] unused_pwdata = pwdata[31:23];
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  assign pready  = 1'b1;
+  assign pslverr = access && !mapped;
+
+  // ------------------------------------------------- control and status
+  wire status_write = write && in_regs && (word == 10'd3);
+  wire clear_ready  = status_write && pwdata[0];
+  wire clear_proto  = status_write && pwdata[2];
+  wire clear_ovf    = status_write && pwdata[3];
+  wire local_reset  = rst || soft_reset_q;
+
+  always @(posedge clk) begin
+    if (rst) begin
+      enable_q     <= 1'b1;
+      irq_enable_q <= 1'b0;
+      soft_reset_q <= 1'b0;
+      conf_min_q   <= 8'd50;
+    end else begin
+      soft_reset_q <= write && in_regs && (word == 10'd2) && pwdata[2];
+      if (write && in_regs && word == 10'd2) begin
+        enable_q     <= pwdata[0];
+        irq_enable_q <= pwdata[1];
+      end
+      if (write && in_regs && word == 10'd4) conf_min_q <= pwdata[7:0];
+    end
+  end
+
+  // A new result wins over a write-one-to-clear in the same clock.
+  always @(posedge clk) begin
+    if (local_reset) begin
+      ready_q       <= 1'b0;
+      proto_q       <= 1'b0;
+      overflow_q    <= 1'b0;
+      frame_count_q <= 32'd0;
+      result_q      <= 18'd0;
+      pixels_q      <= 24'd0;
+      features_q    <= 80'd0;
+    end else begin
+      ready_q    <= result_valid || (ready_q && !clear_ready);
+      proto_q    <= (result_valid && result_proto_error) || (proto_q && !clear_proto);
+      overflow_q <= (result_valid && result_overflow) || (overflow_q && !clear_ovf);
+      if (result_valid) begin
+        frame_count_q <= frame_count_q + 32'd1;
+        result_q      <= {result_proto_error || result_overflow, result_low_conf, result_conf, 7'd0, result_label};
+        pixels_q      <= result_pixels;
+        features_q    <= result_features;
+      end
+    end
+  end
+
+  // ------------------------------------------------------ tree registers
+  integer n;
+  always @(posedge clk) begin
+    if (rst) begin
+      for (n = 0; n < 31; n = n + 1) begin
+        sel_node_q[n]  <= sel_node_init[n][22:0];
+        conf_node_q[n] <= conf_node_init[n][22:0];
+      end
+      for (n = 0; n < 32; n = n + 1) begin
+        sel_leaf_q[n]  <= sel_leaf_init[n][0];
+        conf_leaf_q[n] <= conf_leaf_init[n];
+      end
+    end else if (write) begin
+      if (in_sel_node)  sel_node_q[slot]  <= pwdata[22:0];
+      if (in_sel_leaf)  sel_leaf_q[slot]  <= pwdata[0];
+      if (in_conf_node) conf_node_q[slot] <= pwdata[22:0];
+      if (in_conf_leaf) conf_leaf_q[slot] <= pwdata[7:0];
+    end
+  end
+
+  genvar g;
+  generate
+    for (g = 0; g < 31; g = g + 1) begin : g_nodes
+      assign sel_nodes[g*23 +: 23]  = sel_node_q[g];
+      assign conf_nodes[g*23 +: 23] = conf_node_q[g];
+    end
+    for (g = 0; g < 32; g = g + 1) begin : g_leaves
+      assign sel_leaves[g]          = sel_leaf_q[g];
+      assign conf_leaves[g*8 +: 8]  = conf_leaf_q[g];
+    end
+  endgenerate
+
+  // ---------------------------------------------------------------- reads
+  always @(*) begin
+    prdata = 32'd0;
+    if (access && in_regs) begin
+      case (word)
+        10'd0:   prdata = ID;
+        10'd1:   prdata = VERSION;
+        10'd2:   prdata = {30'd0, irq_enable_q, enable_q};
+        10'd3:   prdata = {28'd0, overflow_q, proto_q, busy, ready_q};
+        10'd4:   prdata = {24'd0, conf_min_q};
+        10'd5:   prdata = frame_count_q;
+        10'd6:   prdata = {14'd0, result_q};
+        10'd7:   prdata = {8'd0, pixels_q};
+        10'd8:   prdata = {12'd0, features_q[0*20 +: 20]};
+        10'd9:   prdata = {12'd0, features_q[1*20 +: 20]};
+        10'd10:  prdata = {12'd0, features_q[2*20 +: 20]};
+        default: prdata = {12'd0, features_q[3*20 +: 20]};
+      endcase
+    end else if (access && in_sel_node) begin
+      prdata = {9'd0, sel_node_q[slot]};
+    end else if (access && in_sel_leaf) begin
+      prdata = {31'd0, sel_leaf_q[slot]};
+    end else if (access && in_conf_node) begin
+      prdata = {9'd0, conf_node_q[slot]};
+    end else if (access && in_conf_leaf) begin
+      prdata = {24'd0, conf_leaf_q[slot]};
+    end
+  end
+
+  assign enable     = enable_q;
+  assign irq        = ready_q && irq_enable_q;
+  assign soft_reset = soft_reset_q;
+  assign conf_min   = conf_min_q;
+
+endmodule
+
+`default_nettype wire

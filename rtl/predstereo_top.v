@@ -1,0 +1,181 @@
+// PredStereo hardware predictor: pixel stream in, APB3 configuration and
+// status, one result per frame out.
+//
+// CTRL.enable = 0 holds tready low, so a frame is never cut in two. A soft
+// reset (CTRL bit 2) clears the datapath and the predictor; if it lands in
+// the middle of a frame, the rest of that frame is taken and dropped up to
+// its tlast, so that no partial frame is ever reported as a clean one.
+// Results of frames still inside the block at a soft reset are dropped.
+`default_nettype none
+
+module predstereo_top #(
+    parameter         SQUARER          = "LUT",                      // "LUT" (product table) or "MUL"
+    parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
+    parameter [15:0]  TREE_PIPE        = 16'h0020,                   // adder-tree levels to register
+    parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
+    parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
+    parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
+    parameter         CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem"  // reset image, confidence leaves
+) (
+    input  wire          clk,
+    input  wire          rst,
+    // Pixel stream (SPEC section 2)
+    input  wire [1023:0] s_axis_tdata,
+    input  wire          s_axis_tvalid,
+    output wire          s_axis_tready,
+    input  wire          s_axis_tlast,
+    // APB3 (SPEC section 5), clocked by clk
+    input  wire          psel,
+    input  wire          penable,
+    input  wire          pwrite,
+    input  wire [11:0]   paddr,
+    input  wire [31:0]   pwdata,
+    output wire [31:0]   prdata,
+    output wire          pready,
+    output wire          pslverr,
+    // Result (SPEC section 6)
+    output wire          result_valid,
+    output wire          result_label,
+    output wire [7:0]    result_conf,
+    output wire          result_low_conf,
+    output wire          result_error,
+    output wire          irq
+);
+
+  wire        enable, soft_reset;
+  wire [7:0]  conf_min;
+  wire [712:0] sel_nodes, conf_nodes;
+  wire [31:0]  sel_leaves;
+  wire [255:0] conf_leaves;
+  wire        block_reset = rst || soft_reset;
+
+  // ------------------------------------------------------- input gating
+  reg  in_frame_q;   // a frame has begun and its tlast is not yet in
+  reg  discard_q;    // dropping the rest of a frame cut by a soft reset
+  wire dp_tready;
+  wire dp_tvalid = s_axis_tvalid && enable && !discard_q && !soft_reset;
+  assign s_axis_tready = !soft_reset && (discard_q || (enable && dp_tready));
+  wire handshake = s_axis_tvalid && s_axis_tready;
+
+  always @(posedge clk) begin
+    if (rst) begin
+      in_frame_q <= 1'b0;
+      discard_q  <= 1'b0;
+    end else begin
+      if (handshake) in_frame_q <= !s_axis_tlast;
+      if (soft_reset) discard_q <= in_frame_q;
+      else if (handshake && s_axis_tlast) discard_q <= 1'b0;
+    end
+  end
+
+  // ------------------------------------------------------------ features
+  wire        feat_valid, dp_busy, proto_error, overflow;
+  wire [19:0] brightness_l, dark_l, brightness_r, dark_r;
+  wire [23:0] pixels;
+
+  predstereo_datapath #(
+      .SQUARER    (SQUARER),
+      .ROM_FILE   (ROM_FILE),
+      .PIXEL_WIDTH(24),
+      .TREE_PIPE  (TREE_PIPE)
+  ) u_datapath (
+      .clk              (clk),
+      .rst              (block_reset),
+      .s_axis_tdata     (s_axis_tdata),
+      .s_axis_tvalid    (dp_tvalid),
+      .s_axis_tready    (dp_tready),
+      .s_axis_tlast     (s_axis_tlast),
+      .busy             (dp_busy),
+      .feat_valid       (feat_valid),
+      .feat_brightness_l(brightness_l),
+      .feat_dark_l      (dark_l),
+      .feat_brightness_r(brightness_r),
+      .feat_dark_r      (dark_r),
+      .feat_pixels      (pixels),
+      .feat_proto_error (proto_error),
+      .feat_overflow    (overflow)
+  );
+
+  // ----------------------------------------------------------- predictor
+  wire [79:0] features = {dark_r, brightness_r, dark_l, brightness_l};
+  wire        pred_busy, pred_valid, label, low_conf;
+  wire [7:0]  confidence;
+
+  predstereo_predictor u_predictor (
+      .clk        (clk),
+      .rst        (block_reset),
+      .start      (feat_valid),
+      .features   (features),
+      .sel_nodes  (sel_nodes),
+      .sel_leaves (sel_leaves),
+      .conf_nodes (conf_nodes),
+      .conf_leaves(conf_leaves),
+      .conf_min   (conf_min),
+      .busy       (pred_busy),
+      .valid      (pred_valid),
+      .label      (label),
+      .confidence (confidence),
+      .low_conf   (low_conf)
+  );
+
+  // The frame-level fields travel beside the two predictor passes.
+  reg        error_q;
+  reg        proto_q, overflow_q;
+  always @(posedge clk) begin
+    if (feat_valid) begin
+      proto_q    <= proto_error;
+      overflow_q <= overflow;
+    end
+    if (pred_valid) error_q <= proto_q || overflow_q;
+  end
+
+  predstereo_regs #(
+      .SEL_NODES_FILE  (SEL_NODES_FILE),
+      .SEL_LEAVES_FILE (SEL_LEAVES_FILE),
+      .CONF_NODES_FILE (CONF_NODES_FILE),
+      .CONF_LEAVES_FILE(CONF_LEAVES_FILE)
+  ) u_regs (
+      .clk               (clk),
+      .rst               (rst),
+      .psel              (psel),
+      .penable           (penable),
+      .pwrite            (pwrite),
+      .paddr             (paddr),
+      .pwdata            (pwdata),
+      .prdata            (prdata),
+      .pready            (pready),
+      .pslverr           (pslverr),
+      .result_valid      (pred_valid),
+      .result_label      (label),
+      .result_conf       (confidence),
+      .result_low_conf   (low_conf),
+      .result_proto_error(proto_q),
+      .result_overflow   (overflow_q),
+      .result_pixels     (pixels),
+      .result_features   (features),
+      .busy              (dp_busy || pred_busy || discard_q),
+      .enable            (enable),
+      .irq               (irq),
+      .soft_reset        (soft_reset),
+      .conf_min          (conf_min),
+      .sel_nodes         (sel_nodes),
+      .sel_leaves        (sel_leaves),
+      .conf_nodes        (conf_nodes),
+      .conf_leaves       (conf_leaves)
+  );
+
+  reg valid_q;
+  always @(posedge clk) begin
+    if (block_reset) valid_q <= 1'b0;
+    else             valid_q <= pred_valid;
+  end
+
+  assign result_valid    = valid_q;
+  assign result_label    = label;
+  assign result_conf     = confidence;
+  assign result_low_conf = low_conf;
+  assign result_error    = error_q;
+
+endmodule
+
+`default_nettype wire
