@@ -103,8 +103,48 @@ def test_sim_matches_the_model(pair: tuple, sim: str) -> None:
     done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--sim", sim, "--json")
     assert done.returncode == 0, done.stderr[-2000:]
     report = json.loads(done.stdout)
+    assert {"features", "label", "confidence", "low_conf", "cycles", "latency", "match"} <= set(report)
     assert report["match"] is True and report["results_out"] == 1
     f = pair_features(left, right)
-    assert report["rtl"]["B_L"] == f.B_L and report["rtl"]["K_R"] == f.K_R
-    assert report["frame_clocks"] == report["beats"] == -(-30 * 41 // 21)
-    assert 0 < report["latency"] <= 512
+    assert report["features"] == list(f.vector())
+    beats = -(-30 * 41 // 21)
+    assert 0 < report["latency"] <= 512 and report["cycles"] == beats + report["latency"]
+
+
+def test_predict_uses_the_tree(pair: tuple, tmp_path: Path) -> None:
+    from predstereo.paths import INIT_DIR
+    from predstereo.predictor import predict
+    from predstereo.treefiles import read_tree_files
+
+    left_path, right_path, left, right = pair
+    done = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--json")
+    assert done.returncode == 0, done.stderr
+    got = json.loads(done.stdout)
+    want = predict(read_tree_files(INIT_DIR), pair_features(left, right).vector())
+    assert got["label"] == int(want.label[0]) and got["confidence"] == int(want.confidence[0])
+    assert got["low_conf"] == bool(want.low_conf[0])
+    bad = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--tree", str(tmp_path))
+    assert bad.returncode == 2 and "sel_nodes.mem" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_export_cli(tmp_path: Path) -> None:
+    import joblib
+    from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
+
+    rng = np.random.default_rng(4)
+    x = rng.integers(0, 1 << 20, (200, 4))
+    y = (x[:, 0] > x[:, 2]).astype(int)
+    joblib.dump(DecisionTreeClassifier(max_depth=4).fit(x, y), tmp_path / "sel.joblib")
+    joblib.dump(DecisionTreeRegressor(max_depth=4).fit(np.column_stack([x, y]), rng.uniform(0, 100, 200)), tmp_path / "conf.joblib")
+    joblib.dump(DecisionTreeClassifier(max_depth=7).fit(x, y), tmp_path / "deep.joblib")
+    (tmp_path / "junk.joblib").write_text("junk")
+    out = tmp_path / "tree"
+    done = predstereo("export", "--selection", str(tmp_path / "sel.joblib"), "--confidence", str(tmp_path / "conf.joblib"),
+                      "--out", str(out), "--description", "unit test")
+    assert done.returncode == 0, done.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["training_data"] == "unit test" and set(manifest["sha256"]) == {
+        "sel_nodes.mem", "sel_leaves.mem", "conf_nodes.mem", "conf_leaves.mem"}
+    for bad, words in (("deep.joblib", "deep"), ("junk.joblib", "cannot load"), ("nope.joblib", "no such file")):
+        done = predstereo("export", "--selection", str(tmp_path / bad), "--confidence", str(tmp_path / "conf.joblib"), "--out", str(out))
+        assert done.returncode == 2 and words in done.stderr and "Traceback" not in done.stderr, done.stderr

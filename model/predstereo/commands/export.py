@@ -1,0 +1,28 @@
+"""`predstereo export`: fitted scikit-learn trees to the hardware's .mem files and manifest."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..errors import InputError
+from ..export import export_trees, load_estimator
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    parser = commands.add_parser("export", help="write a fitted tree pair as sel/conf .mem files and manifest.json")
+    parser.add_argument("--selection", type=Path, required=True, metavar="SEL.joblib", help="a fitted DecisionTreeClassifier")
+    parser.add_argument("--confidence", type=Path, required=True, metavar="CONF.joblib", help="a fitted DecisionTreeRegressor")
+    parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder to write")
+    parser.add_argument("--description", default="not given", help="what the trees were trained on (goes into the manifest)")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.out.exists() and not args.out.is_dir():
+        raise InputError(f"{args.out}: exists and is not a folder")
+    selection = load_estimator(args.selection, "selection")
+    confidence = load_estimator(args.confidence, "confidence")
+    export_trees(selection, confidence, args.out, args.description)
+    print(f"wrote {', '.join(('sel_nodes.mem', 'sel_leaves.mem', 'conf_nodes.mem', 'conf_leaves.mem', 'manifest.json'))} to {args.out}")
+    return 0

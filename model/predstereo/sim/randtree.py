@@ -1,0 +1,61 @@
+"""Random trees for regressions: scikit-learn fits on random data, and arbitrary complete trees."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
+
+from ..export import confidence_tree, selection_tree
+from ..tree import LEAF_SLOTS, NODE_SLOTS, THRESHOLD_MAX, CompleteTree
+from ..treefiles import TreePair
+
+
+def clustered_features(rng: np.random.Generator, n: int) -> np.ndarray:
+    """Feature rows in clusters, so fitted thresholds fall between close values."""
+    centres = rng.integers(0, 1 << 20, (8, 4))
+    return np.clip(centres[rng.integers(0, 8, n)] + rng.integers(-64, 64, (n, 4)), 0, THRESHOLD_MAX)
+
+
+def fitted_trees(rng: np.random.Generator, samples: int = 300) -> tuple[DecisionTreeClassifier, DecisionTreeRegressor, np.ndarray]:
+    x = clustered_features(rng, samples)
+    weights = rng.normal(size=4)
+    label = (x @ weights + rng.normal(0, 2e5, samples) > np.median(x @ weights)).astype(int)
+    depth = int(rng.integers(1, 6))
+    seed = int(rng.integers(1 << 30))
+    sel = DecisionTreeClassifier(max_depth=depth, random_state=seed).fit(x, label)
+    conf_x = np.column_stack([x, sel.predict(x)])
+    conf = DecisionTreeRegressor(max_depth=5, random_state=seed).fit(conf_x, rng.uniform(0, 100, samples))
+    return sel, conf, x
+
+
+def fitted_pair(rng: np.random.Generator) -> tuple[TreePair, DecisionTreeClassifier, DecisionTreeRegressor, np.ndarray]:
+    sel, conf, x = fitted_trees(rng)
+    return TreePair(selection_tree(sel), confidence_tree(conf)), sel, conf, x
+
+
+def arbitrary_tree(rng: np.random.Generator, leaf_max: int) -> CompleteTree:
+    """Any register contents: features 0..7 (5..7 read as 0), any thresholds, any leaves."""
+    thresholds = np.where(rng.random(NODE_SLOTS) < 0.2, rng.choice([0, 1, THRESHOLD_MAX], NODE_SLOTS),
+                          rng.integers(0, THRESHOLD_MAX + 1, NODE_SLOTS))
+    return CompleteTree(rng.integers(0, 8, NODE_SLOTS), thresholds, rng.integers(0, leaf_max + 1, LEAF_SLOTS))
+
+
+def boundary_vectors(tree: CompleteTree, base: np.ndarray, with_label: bool = True) -> np.ndarray:
+    """For every node slot testing a real feature: its threshold t at t-1, t and t+1."""
+    rows = []
+    for slot in range(NODE_SLOTS):
+        feature, t = int(tree.node_feature[slot]), int(tree.node_threshold[slot])
+        if feature > (4 if with_label else 3):
+            continue
+        for value in (t - 1, t, t + 1):
+            row = base[len(rows) % len(base)].copy()
+            row[feature] = min(max(value, 0), 1 if feature == 4 else THRESHOLD_MAX)
+            rows.append(row)
+    return np.array(rows, np.int64).reshape(-1, base.shape[1])
+
+
+def sklearn_thresholds_floor(estimator: object) -> list[int]:
+    tree = estimator.tree_  # type: ignore[attr-defined]
+    return [math.floor(t) for t, left in zip(tree.threshold, tree.children_left, strict=True) if left != -1]

@@ -1,0 +1,48 @@
+"""cocotb bench behind `predstereo sim`: loads a tree over APB, streams one
+stored frame through predstereo_top, and writes what came out."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import cocotb
+import numpy as np
+
+from .. import regmap
+from ..stream import Stream
+from ..treefiles import read_tree_files
+from .top import TopTB
+
+INPUT_ENV = "PREDSTEREO_SIM_INPUT"
+TREE_ENV = "PREDSTEREO_SIM_TREE"
+OUTPUT_ENV = "PREDSTEREO_SIM_OUTPUT"
+
+
+@cocotb.test(timeout_time=400, timeout_unit="ms")
+async def stream_pair(dut: object) -> None:
+    data = np.load(os.environ[INPUT_ENV])
+    stream = Stream(data["beats"], data["last"].astype(bool))
+    tb = TopTB(dut)
+    await tb.start()
+    await tb.load_tree(read_tree_files(Path(os.environ[TREE_ENV])))
+    await tb.source.send(stream)
+    last_beat = tb.source.handshakes[-1]
+    await tb.wait_results(1)
+    registers = {
+        "RESULT": await tb.apb.read(regmap.RESULT),
+        "PIXELS": await tb.apb.read(regmap.PIXELS),
+        "FEATURES": [await tb.apb.read(regmap.feature(i)) for i in range(4)],
+        "STATUS": await tb.apb.read(regmap.STATUS),
+        "FRAME_COUNT": await tb.apb.read(regmap.FRAME_COUNT),
+    }
+    report = {
+        "results": [r.__dict__ for r in tb.monitor.results],
+        "first_beat": tb.source.handshakes[0],
+        "last_beat": last_beat,
+        "stall_cycles": tb.source.stall_cycles,
+        "registers": registers,
+        "apb_transfers": tb.apb.transfers,
+    }
+    Path(os.environ[OUTPUT_ENV]).write_text(json.dumps(report))

@@ -1,0 +1,72 @@
+"""predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn."""
+
+from __future__ import annotations
+
+import cocotb
+import numpy as np
+import pytest
+from cocotb.triggers import Timer
+
+from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
+from predstereo.sim.runner import SIMULATORS
+from predstereo.sim.stimulus import bench_rng
+from predstereo.tree import CompleteTree
+from predstereo.treefiles import node_words
+
+from tb_support import run
+
+TREES_PER_KIND = 12
+
+
+def pack(values: list[int], width: int) -> int:
+    return sum(int(v) << (width * i) for i, v in enumerate(values))
+
+
+async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Drive one tree and every row of x (5 columns: 4 features and the label); return the RTL's leaves."""
+    dut.nodes.value = pack(node_words(tree), 23)
+    dut.leaves.value = pack(list(tree.leaf_value), 8)
+    index, value = [], []
+    for row in x:
+        dut.features.value = pack(list(row[:4]), 20)
+        dut.label.value = int(row[4])
+        await Timer(1, "ns")
+        index.append(int(dut.leaf_index.value))
+        value.append(int(dut.leaf_value.value))
+    got_index, got_value = np.array(index), np.array(value)
+    want = tree.leaf_index(x)
+    assert np.array_equal(got_index, want), f"leaf slots differ at rows {np.flatnonzero(got_index != want)[:5]}"
+    assert np.array_equal(got_value, tree.leaf_value[want])
+    return got_index, got_value
+
+
+@cocotb.test(timeout_time=500, timeout_unit="ms")
+async def sklearn_trees(dut: object) -> None:
+    rng, seed = bench_rng(51)
+    dut._log.info("seed %d", seed)
+    for _ in range(TREES_PER_KIND):
+        pair, sel, conf, x = fitted_pair(rng)
+        probe = np.column_stack([x[:60], np.zeros(60, np.int64)])
+        probe = np.concatenate([probe, boundary_vectors(pair.selection, probe, with_label=False)])
+        _, labels = await check_tree(dut, pair.selection, probe)
+        assert np.array_equal(labels, sel.predict(probe[:, :4])), "selection tree differs from scikit-learn"
+        conf_probe = np.column_stack([probe[:, :4], labels])
+        conf_probe = np.concatenate([conf_probe, boundary_vectors(pair.confidence, conf_probe)])
+        _, confidences = await check_tree(dut, pair.confidence, conf_probe)
+        assert np.array_equal(confidences, np.floor(conf.predict(conf_probe) + 0.5).astype(int))
+
+
+@cocotb.test(timeout_time=500, timeout_unit="ms")
+async def arbitrary_register_contents(dut: object) -> None:
+    rng, _ = bench_rng(52)
+    for _ in range(TREES_PER_KIND):
+        tree = arbitrary_tree(rng, 255)
+        x = np.column_stack([rng.integers(0, 1 << 20, (80, 4)), rng.integers(0, 2, 80)])
+        x = np.concatenate([x, boundary_vectors(tree, x), np.zeros((1, 5), np.int64), np.full((1, 5), (1 << 20) - 1)])
+        x[:, 4] &= 1
+        await check_tree(dut, tree, x)
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+def test_tree(sim: str) -> None:
+    run("predstereo_tree", __file__, sim)
