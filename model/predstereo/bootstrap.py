@@ -91,7 +91,8 @@ def build(out: Path, count: int = 150, seed: int = 0) -> dict:
     description = (
         f"BOOTSTRAP placeholder: {count} crops {CROP[1]}x{CROP[0]} of the {DEFAULT_PAIR_NAME} pair under "
         "clean/night/fog/noise/bright changes; labels from the 3-pixel error of OpenCV StereoSGBM 3-way with a 15x15 "
-        "window (slot A, standing in for the CNN) and with a 3x3 window (slot B). Replaced by the trained predictor of the dataset milestone."
+        "window (slot A, standing in for the CNN) and with a 3x3 window (slot B). "
+        "Replaced by the trained predictor of the dataset milestone."
     )
     stats = {
         "samples": count,

@@ -7,13 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
-
 from predstereo.errors import InputError
 from predstereo.export import confidence_tree, export_trees, selection_tree
 from predstereo.predictor import predict
 from predstereo.tree import THRESHOLD_MAX
 from predstereo.treefiles import TreePair, read_tree_files
+from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 
 
 def random_features(rng: np.random.Generator, n: int, top: int = 1 << 20) -> np.ndarray:
@@ -61,7 +60,7 @@ def test_exported_trees_decide_as_sklearn(seed: int) -> None:
 
 
 def test_files_round_trip(tmp_path: Path) -> None:
-    sel, conf, x = fitted_pair(3)
+    sel, conf, _x = fitted_pair(3)
     pair = export_trees(sel, conf, tmp_path, "random test data")
     again = read_tree_files(tmp_path)
     for a, b in ((pair.selection, again.selection), (pair.confidence, again.confidence)):
@@ -91,7 +90,7 @@ def test_refusals() -> None:
         selection_tree(DecisionTreeRegressor(max_depth=3).fit(x, y2))
     with pytest.raises(InputError, match="classifier where"):
         confidence_tree(DecisionTreeClassifier(max_depth=3).fit(x, y2))
-    with pytest.raises(InputError, match="feature 6|features"):
+    with pytest.raises(InputError, match=r"features"):
         confidence_tree(DecisionTreeRegressor(max_depth=3).fit(np.column_stack([x, y2, y2, y2]), rng.uniform(0, 100, 300)))
     with pytest.raises(InputError, match="not a fitted"):
         selection_tree(object())

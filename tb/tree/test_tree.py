@@ -6,13 +6,11 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import Timer
-
 from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
 from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-
 from tb_support import run
 
 TREES_PER_KIND = 12

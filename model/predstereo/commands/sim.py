@@ -55,7 +55,8 @@ def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squa
                   extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
                   quiet=True)
     except (SystemExit, RuntimeError) as error:
-        raise InputError(f"the {sim} simulation failed ({error}); see {build_dir_for(TOP, sim, params, waves_requested())}/sim.log") from None
+        log = build_dir_for(TOP, sim, params, waves_requested()) / "sim.log"
+        raise InputError(f"the {sim} simulation failed ({error}); see {log}") from None
     if waves_requested():
         folder = build_dir_for(TOP, sim, params, True)
         print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)

@@ -5,6 +5,8 @@ from __future__ import annotations
 from cocotb.handle import SimHandleBase
 from cocotb.triggers import FallingEdge, Timer
 
+from .bench import cycle
+
 
 class ApbError(Exception):
     """The slave answered with pslverr."""
@@ -17,6 +19,8 @@ class ApbMaster:
         for name in ("psel", "penable", "pwrite", "paddr", "pwdata"):
             getattr(dut, name).value = 0
         self.transfers = 0
+        # (clock of the completing edge, address, data or None for a read, prdata, pslverr)
+        self.log: list[tuple[int, int, int | None, int, bool]] = []
 
     async def transfer(self, address: int, data: int | None) -> tuple[int, bool]:
         """One read (data None) or write; returns (prdata, pslverr). Call just after a falling edge."""
@@ -33,6 +37,7 @@ class ApbMaster:
         await Timer(1, "ns")
         rdata, error = int(dut.prdata.value), bool(int(dut.pslverr.value))
         await FallingEdge(self.clk)
+        self.log.append((cycle(), address, data, rdata, error))
         dut.psel.value = 0
         dut.penable.value = 0
         dut.pwrite.value = 0

@@ -1,0 +1,217 @@
+"""predstereo_top in a pyuvm environment: random traffic and reprogramming,
+protocol errors, soft reset mid-frame, and sustained throughput."""
+
+from __future__ import annotations
+
+import cocotb
+import numpy as np
+import pytest
+import pyuvm
+from predstereo import regmap
+from predstereo.export import confidence_tree, selection_tree
+from predstereo.features import stream_features
+from predstereo.paths import INIT_DIR
+from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
+from predstereo.sim.top import tree_writes
+from predstereo.stream import Stream, pack_pair
+from predstereo.treefiles import TreePair
+from pyuvm import uvm_sequence, uvm_test
+from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
+from tb_support import run
+from top_env import FrameItem, RegItem, TopEnv
+
+KINDS = ("random", "mixed", "dark", "black", "white")
+
+
+def random_frame(rng: np.random.Generator, max_pixels: int = 3000) -> Stream:
+    h = int(rng.integers(1, 40))
+    w = int(rng.integers(1, max(2, max_pixels // h)))
+    kind = str(rng.choice(KINDS))
+    scale = rng.uniform(0.05, 1.0)  # spreads brightness, so trees see varied features
+    left, right = (np.clip(random_image(rng, h, w, kind) * scale, 0, 255).astype(np.uint8) for _ in range(2))
+    return pack_pair(left, right, filler=rng)
+
+
+def fitted_tree_pair(rng: np.random.Generator, streams: list[Stream]) -> TreePair:
+    """Trees fitted to these very frames with random labels, so the frames spread over many leaves."""
+    x = np.array([stream_features(s)[0].vector() for s in streams], np.int64)
+    x = np.concatenate([x, x + rng.integers(-3, 4, x.shape)]).clip(0, (1 << 20) - 1)
+    label = rng.integers(0, 2, len(x))
+    if label.min() == label.max():
+        label[0] ^= 1
+    sel = DecisionTreeClassifier(max_depth=5, random_state=int(rng.integers(1000))).fit(x, label)
+    conf = DecisionTreeRegressor(max_depth=5, random_state=0).fit(np.column_stack([x, sel.predict(x)]), rng.uniform(0, 100, len(x)))
+    return TreePair(selection_tree(sel), confidence_tree(conf))
+
+
+class FrameSeq(uvm_sequence):
+    def __init__(self, name: str, streams: list[Stream], kinds: list[str] | None = None, idle: float = 0.0, seed: int = 0) -> None:
+        super().__init__(name)
+        self.streams, self.kinds, self.idle, self.seed = streams, kinds or ["clean"] * len(streams), idle, seed
+
+    async def body(self) -> None:
+        rng = np.random.default_rng(self.seed)
+        for index, (stream, kind) in enumerate(zip(self.streams, self.kinds, strict=True)):
+            idle = float(rng.choice([0.0, self.idle]))
+            item = FrameItem(f"frame{index}", stream, kind, idle, int(rng.integers(1 << 30)))
+            await self.start_item(item)
+            await self.finish_item(item)
+
+
+class RegSeq(uvm_sequence):
+    """Register accesses; `gaps` idle clocks before each (to land them at random times)."""
+
+    def __init__(self, name: str, accesses: list[tuple[int, int | None]], gaps: list[int] | None = None) -> None:
+        super().__init__(name)
+        self.accesses, self.gaps = accesses, gaps or [0] * len(accesses)
+        self.items: list[RegItem] = []
+
+    async def body(self) -> None:
+        for (address, data), gap in zip(self.accesses, self.gaps, strict=True):
+            for _ in range(gap):
+                await cocotb.triggers.FallingEdge(cocotb.top.clk)
+            item = RegItem("reg", address, data)
+            await self.start_item(item)
+            await self.finish_item(item)
+            self.items.append(item)
+
+
+class TopTest(uvm_test):
+    """Common set-up; subclasses write `scenario`."""
+
+    def build_phase(self) -> None:
+        self.env = TopEnv("env", self)
+
+    async def run_phase(self) -> None:
+        self.raise_objection()
+        await self.env.reset()
+        await self.scenario()
+        await self.env.quiet()
+        self.drop_objection()
+
+    async def registers(self, accesses: list[tuple[int, int | None]]) -> list[RegItem]:
+        seq = RegSeq("regs", accesses)
+        await seq.start(self.env.apb_seqr)
+        return seq.items
+
+    async def read(self, address: int) -> int:
+        return (await self.registers([(address, None)]))[0].rdata
+
+    async def scenario(self) -> None:
+        raise NotImplementedError
+
+    def check_phase(self) -> None:
+        matched = self.env.scoreboard.outcome.matched
+        assert matched, "no frame was checked"
+
+
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class RandomTrafficTest(TopTest):
+    """Random frames with random tvalid gaps, back to back, while new trees and CONF_MIN land at random clocks."""
+
+    async def scenario(self) -> None:
+        rng, seed = bench_rng(71)
+        self.logger.info(f"seed {seed}")
+        streams = [random_frame(rng) for _ in range(30)] + [random_frame(rng, 21) for _ in range(4)]
+        trees = [fitted_tree_pair(rng, streams) for _ in range(3)]
+        # CONF_MIN equal to leaf confidences, so that low_conf is tested at its boundary.
+        await self.registers([*tree_writes(trees[0]), (regmap.CONF_MIN, self.boundary_conf_min(trees[0], streams))])
+        frames = FrameSeq("frames", streams, idle=0.3, seed=int(rng.integers(1 << 30)))
+        accesses, gaps = [], []
+        for tree in trees[1:]:
+            writes = [*tree_writes(tree), (regmap.CONF_MIN, self.boundary_conf_min(tree, streams))]
+            accesses += writes
+            gaps += [int(rng.integers(200, 1500))] + [0] * (len(writes) - 1)
+        reprogram = RegSeq("reprogram", accesses, gaps)
+        cocotb.start_soon(reprogram.start(self.env.apb_seqr))
+        await frames.start(self.env.frame_seqr)
+        self.random_trees = len(trees)
+
+    @staticmethod
+    def boundary_conf_min(tree: TreePair, streams: list[Stream]) -> int:
+        from predstereo.predictor import predict
+
+        x = np.array([stream_features(s)[0].vector() for s in streams])
+        return int(np.median(predict(tree, x).confidence))
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        coverage = self.env.coverage
+        assert len(coverage.labels) == 2, f"both labels should be reached: {dict(coverage.labels)}"
+        assert len(coverage.sel_leaves) >= 4, f"too few selection leaves reached: {dict(coverage.sel_leaves)}"
+
+
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class ProtocolErrorTest(TopTest):
+    """Every protocol error, each followed by a clean frame; STATUS shows the sticky bit and clears by W1C."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(72)
+        streams, kinds = [], []
+        for kind in PROTOCOL_ERRORS:
+            streams.append(with_protocol_error(random_frame(rng, 600), kind, rng))
+            kinds.append(kind)
+            streams.append(random_frame(rng, 600))
+            kinds.append("clean")
+        await FrameSeq("frames", streams, kinds).start(self.env.frame_seqr)
+        await self.env.quiet()
+        status = await self.read(regmap.STATUS)
+        assert status & regmap.STATUS_PROTO and status & regmap.STATUS_READY, f"STATUS {status:#x}"
+        assert not status & regmap.STATUS_OVERFLOW
+        await self.registers([(regmap.STATUS, regmap.STATUS_PROTO | regmap.STATUS_READY)])
+        assert await self.read(regmap.STATUS) == 0
+        assert await self.read(regmap.FRAME_COUNT) == len(streams)
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        kinds = self.env.coverage.kinds
+        assert set(kinds) == {*PROTOCOL_ERRORS, "clean"}, f"error kinds covered: {dict(kinds)}"
+        flagged = [m.result.error for m in self.env.scoreboard.outcome.matched]
+        assert flagged == [True, False] * len(PROTOCOL_ERRORS)
+
+
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class SoftResetTest(TopTest):
+    """Soft reset mid-frame and with results pending: the cut frames give no result, later frames are clean."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(73)
+        long_frame = random_frame(rng, 20000)
+        frames = FrameSeq("frames", [random_frame(rng, 400), long_frame] + [random_frame(rng) for _ in range(3)])
+        reset = RegSeq("soft_reset", [(regmap.CONF_MIN, 77), (regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)],
+                       [40, 250])
+        cocotb.start_soon(reset.start(self.env.apb_seqr))
+        await frames.start(self.env.frame_seqr)
+        await self.env.quiet()
+        # Between frames, with one result still in flight.
+        await FrameSeq("more", [random_frame(rng, 300)]).start(self.env.frame_seqr)
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)])
+        await FrameSeq("after", [random_frame(rng, 300) for _ in range(2)]).start(self.env.frame_seqr)
+        await self.env.quiet()
+        assert await self.read(regmap.CONF_MIN) == 77, "soft reset keeps the configuration"
+        assert await self.read(regmap.FRAME_COUNT) == 2, "FRAME_COUNT restarts at a soft reset"
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        dropped = self.env.scoreboard.outcome.dropped
+        assert len(dropped) >= 2, f"expected frames cut by the soft resets, got {len(dropped)}"
+
+
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class ThroughputTest(TopTest):
+    """Frames of at least 174 beats with a source that never idles: one beat every clock, across frames."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(74)
+        streams = [pack_pair(*(random_image(rng, 50, 80 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
+        await FrameSeq("frames", streams).start(self.env.frame_seqr)
+        handshakes = np.array(self.env.axis_driver.source.handshakes)
+        assert self.env.axis_driver.source.stall_cycles == 0
+        assert np.all(np.diff(handshakes) == 1), "the source never idles, so every clock must take a beat"
+
+
+@pytest.mark.parametrize("sim", ["icarus", "verilator"])
+def test_top(sim: str) -> None:
+    params = {"SQUARER": "LUT", "ROM_FILE": str(INIT_DIR / "product8x8.mem")}
+    params.update({f"{n.upper()}_FILE": str(INIT_DIR / f"{n}.mem") for n in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves")})
+    run("predstereo_top", __file__, sim, params)

@@ -1,0 +1,272 @@
+"""pyuvm environment for predstereo_top, after pyuvm's TinyALU example.
+
+Sequence items (frames and register accesses) go through two sequencers to
+an AXI-Stream driver and an APB driver; a monitor publishes every result.
+The scoreboard collects frames, register accesses and results with the
+clock they happened at, and in check_phase replays them in order against
+the golden model: the tree that decides a frame is the one in the
+registers at the clocks the two predictor passes run, so register writes
+may land anywhere, even mid-frame. A coverage subscriber counts leaves
+reached, labels, error kinds and frame sizes.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+import cocotb
+import numpy as np
+from cocotb.triggers import Event, FallingEdge
+from predstereo import regmap
+from predstereo.features import stream_features
+from predstereo.paths import INIT_DIR
+from predstereo.predictor import predict
+from predstereo.regmodel import RegisterModel
+from predstereo.sim.apb import ApbMaster
+from predstereo.sim.axis import StreamSource, never_idle, random_idle
+from predstereo.sim.bench import cycle, start_clock_and_reset
+from predstereo.sim.datapath import LATENCY_LIMIT
+from predstereo.sim.top import Result, ResultMonitor
+from predstereo.stream import Stream
+from predstereo.treefiles import read_tree_files
+from pyuvm import (
+    uvm_analysis_port,
+    uvm_component,
+    uvm_driver,
+    uvm_env,
+    uvm_sequence_item,
+    uvm_sequencer,
+    uvm_subscriber,
+    uvm_tlm_analysis_fifo,
+)
+
+# Clocks from a result's valid edge R back to the edges its passes sample the registers.
+SELECTION_PASS_LAG = 2
+CONFIDENCE_PASS_LAG = 1
+
+
+class FrameItem(uvm_sequence_item):
+    def __init__(self, name: str, stream: Stream, kind: str = "clean", idle: float = 0.0, seed: int = 0) -> None:
+        super().__init__(name)
+        self.stream, self.kind, self.idle, self.seed = stream, kind, idle, seed
+
+    def __str__(self) -> str:
+        return f"{self.get_name()}: {len(self.stream)} beats, {self.kind}, idle {self.idle}"
+
+
+class RegItem(uvm_sequence_item):
+    def __init__(self, name: str, address: int, data: int | None = None) -> None:
+        super().__init__(name)
+        self.address, self.data = address, data
+        self.rdata, self.error = 0, False
+
+    def __str__(self) -> str:
+        return f"{self.get_name()}: {'read' if self.data is None else f'write {self.data:#x}'} @{self.address:#05x}"
+
+
+@dataclass
+class SentFrame:
+    item: FrameItem
+    handshakes: list[int]
+
+    @property
+    def first(self) -> int:
+        return self.handshakes[0]
+
+    @property
+    def last(self) -> int:
+        return self.handshakes[-1]
+
+
+@dataclass(frozen=True)
+class Access:
+    cycle: int
+    address: int
+    data: int | None
+
+
+class AxisDriver(uvm_driver):
+    def build_phase(self) -> None:
+        self.ap = uvm_analysis_port("ap", self)
+        self.source = StreamSource(cocotb.top)
+
+    async def run_phase(self) -> None:
+        await self.parent.reset_done.wait()
+        while True:
+            item = await self.seq_item_port.get_next_item()
+            start = len(self.source.handshakes)
+            rng = np.random.default_rng(item.seed)
+            await self.source.send(item.stream, random_idle(rng, item.idle) if item.idle else never_idle())
+            self.ap.write(SentFrame(item, self.source.handshakes[start:]))
+            self.seq_item_port.item_done()
+
+
+class ApbDriver(uvm_driver):
+    def build_phase(self) -> None:
+        self.ap = uvm_analysis_port("ap", self)
+        self.apb = ApbMaster(cocotb.top)
+
+    async def run_phase(self) -> None:
+        await self.parent.reset_done.wait()
+        while True:
+            item = await self.seq_item_port.get_next_item()
+            item.rdata, item.error = await self.apb.transfer(item.address, item.data)
+            if item.data is not None and not item.error:
+                self.ap.write(Access(self.apb.log[-1][0], item.address, item.data))
+            self.seq_item_port.item_done()
+
+
+class ResultAgentMonitor(uvm_component):
+    def build_phase(self) -> None:
+        self.ap = uvm_analysis_port("ap", self)
+        self.monitor = ResultMonitor(cocotb.top)
+        self.monitor.listeners.append(self.ap.write)
+
+    async def run_phase(self) -> None:
+        await self.parent.reset_done.wait()
+        await self.monitor.run()
+
+
+@dataclass
+class Matched:
+    frame: SentFrame
+    result: Result
+    expected: Result
+    sel_leaf: int
+    conf_leaf: int
+    error_kind: str
+
+
+@dataclass
+class Replay:
+    matched: list[Matched] = field(default_factory=list)
+    dropped: list[SentFrame] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)
+
+
+def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result], initial: RegisterModel) -> Replay:
+    """Pair frames with results in order, dropping those a soft reset killed, and predict each result."""
+    out = Replay()
+    resets = [a.cycle for a in accesses if a.address == regmap.CTRL and a.data is not None and a.data & regmap.CTRL_SOFT_RESET]
+    writes = sorted(accesses, key=lambda a: a.cycle)
+
+    def registers_at(edge: int) -> RegisterModel:
+        model = initial.snapshot()
+        for access in writes:
+            if access.cycle < edge:
+                model.write(access.address, access.data or 0)
+        return model
+
+    pending = list(results)
+    for frame in sorted(frames, key=lambda f: f.last):
+        if any(frame.first <= w < frame.last for w in resets):
+            out.dropped.append(frame)  # cut by a soft reset: the rest of it was discarded
+            continue
+        next_result = pending[0] if pending else None
+        if any(frame.last <= w and (next_result is None or w < next_result.cycle) for w in resets):
+            out.dropped.append(frame)  # finished, but a soft reset came before its result
+            continue
+        if next_result is None:
+            out.problems.append(f"no result for frame {frame.item.get_name()} (last beat at clock {frame.last})")
+            continue
+        result = pending.pop(0)
+        features = stream_features(frame.item.stream)
+        if len(features) != 1:
+            out.problems.append(f"{frame.item.get_name()}: the model sees {len(features)} frames")
+            continue
+        feats = features[0]
+        sel_regs = registers_at(result.cycle - SELECTION_PASS_LAG)
+        conf_regs = registers_at(result.cycle - CONFIDENCE_PASS_LAG)
+        sel = predict(sel_regs.trees, feats.vector(), sel_regs.conf_min)
+        label = int(sel.label[0])
+        conf = predict(type(sel_regs.trees)(sel_regs.trees.selection, conf_regs.trees.confidence), feats.vector(), conf_regs.conf_min)
+        assert int(conf.label[0]) == label
+        expected = Result(result.cycle, label, int(conf.confidence[0]), bool(conf.low_conf[0]), feats.proto_error or feats.overflow)
+        if result != expected:
+            out.problems.append(f"{frame.item}: RTL {result} != model {expected}")
+        latency = result.cycle - frame.last
+        if latency > LATENCY_LIMIT:
+            out.problems.append(f"{frame.item.get_name()}: latency {latency} > {LATENCY_LIMIT}")
+        out.matched.append(Matched(frame, result, expected, int(sel.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind))
+    out.problems += [f"result with no frame: {r}" for r in pending]
+    return out
+
+
+class Coverage(uvm_subscriber):
+    def build_phase(self) -> None:
+        self.sel_leaves: Counter = Counter()
+        self.conf_leaves: Counter = Counter()
+        self.labels: Counter = Counter()
+        self.kinds: Counter = Counter()
+        self.sizes: Counter = Counter()
+
+    def write(self, matched: Matched) -> None:
+        self.sel_leaves[matched.sel_leaf] += 1
+        self.conf_leaves[matched.conf_leaf] += 1
+        self.labels[matched.result.label] += 1
+        self.kinds[matched.error_kind] += 1
+        beats = len(matched.frame.item.stream)
+        self.sizes["1 beat" if beats == 1 else "< 174 beats" if beats < 174 else ">= 174 beats"] += 1
+
+    def report_phase(self) -> None:
+        self.logger.info(f"coverage: {len(self.sel_leaves)} selection leaves, {len(self.conf_leaves)} confidence leaves, "
+                         f"labels {dict(self.labels)}, kinds {dict(self.kinds)}, sizes {dict(self.sizes)}")
+
+
+class Scoreboard(uvm_component):
+    def build_phase(self) -> None:
+        self.frame_fifo = uvm_tlm_analysis_fifo("frame_fifo", self)
+        self.access_fifo = uvm_tlm_analysis_fifo("access_fifo", self)
+        self.result_fifo = uvm_tlm_analysis_fifo("result_fifo", self)
+        self.cov_ap = uvm_analysis_port("cov_ap", self)
+        self.outcome = Replay()
+
+    @staticmethod
+    def drain(fifo: uvm_tlm_analysis_fifo) -> list:
+        items = []
+        while fifo.can_get():
+            _, item = fifo.try_get()
+            items.append(item)
+        return items
+
+    def check_phase(self) -> None:
+        frames, accesses, results = self.drain(self.frame_fifo), self.drain(self.access_fifo), self.drain(self.result_fifo)
+        self.outcome = replay(frames, accesses, results, RegisterModel.at_reset(read_tree_files(INIT_DIR)))
+        for matched in self.outcome.matched:
+            self.cov_ap.write(matched)
+        self.logger.info(f"scoreboard: {len(frames)} frames, {len(results)} results, {len(self.outcome.matched)} matched, "
+                         f"{len(self.outcome.dropped)} dropped by soft reset, {len(accesses)} register writes")
+        assert not self.outcome.problems, "\n".join(self.outcome.problems[:10])
+
+
+class TopEnv(uvm_env):
+    def build_phase(self) -> None:
+        self.reset_done = Event()
+        self.frame_seqr = uvm_sequencer("frame_seqr", self)
+        self.apb_seqr = uvm_sequencer("apb_seqr", self)
+        self.axis_driver = AxisDriver("axis_driver", self)
+        self.apb_driver = ApbDriver("apb_driver", self)
+        self.monitor = ResultAgentMonitor("monitor", self)
+        self.scoreboard = Scoreboard("scoreboard", self)
+        self.coverage = Coverage("coverage", self)
+
+    def connect_phase(self) -> None:
+        self.axis_driver.seq_item_port.connect(self.frame_seqr.seq_item_export)
+        self.apb_driver.seq_item_port.connect(self.apb_seqr.seq_item_export)
+        self.axis_driver.ap.connect(self.scoreboard.frame_fifo.analysis_export)
+        self.apb_driver.ap.connect(self.scoreboard.access_fifo.analysis_export)
+        self.monitor.ap.connect(self.scoreboard.result_fifo.analysis_export)
+        self.scoreboard.cov_ap.connect(self.coverage.analysis_export)
+
+    async def reset(self) -> None:
+        await start_clock_and_reset(cocotb.top)
+        self.reset_done.set()
+
+    async def quiet(self, clocks: int = 2 * LATENCY_LIMIT) -> None:
+        """Let every frame in flight come out."""
+        for _ in range(clocks):
+            await FallingEdge(cocotb.top.clk)
+
+    def now(self) -> int:
+        return cycle()
