@@ -1,0 +1,1 @@
+"""The labelled stereo dataset: sources, weather augmentation, the two algorithms, 3-pixel-error labels."""
