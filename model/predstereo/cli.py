@@ -7,6 +7,7 @@ import sys
 from collections.abc import Sequence
 
 from . import __version__
+from .commands import dataset as dataset_cmd
 from .commands import export as export_cmd
 from .commands import features as features_cmd
 from .commands import predict as predict_cmd
@@ -18,7 +19,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="predstereo", description="PredStereo hardware predictor tools")
     parser.add_argument("--version", action="version", version=f"predstereo {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (features_cmd, predict_cmd, export_cmd, sim_cmd):
+    for module in (features_cmd, predict_cmd, export_cmd, sim_cmd, dataset_cmd):
         module.register(commands)
     return parser
 

@@ -1,0 +1,40 @@
+"""`predstereo dataset build`: the labelled table of frames, errors and features."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..paths import BUILD_DIR
+
+DEFAULT_CACHE = BUILD_DIR / "cache" / "disparity"
+
+DEFAULT_SEEDS = {"default": 5}
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    parser = commands.add_parser("dataset", help="build the labelled stereo dataset")
+    actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
+    build = actions.add_parser("build", help="augment pairs, run both algorithms, score them, write a CSV")
+    build.add_argument("--source", default="default", help="default, kitti:DIR or middlebury:DIR (default: default)")
+    build.add_argument("--algo-a", default="psmnet", help="psmnet or dir:PATH of precomputed maps (default: psmnet)")
+    build.add_argument("--algo-b", default="sgbm", help="sgbm or dir:PATH of precomputed maps (default: sgbm)")
+    build.add_argument("--out", type=Path, required=True, metavar="FILE.csv")
+    build.add_argument("--seeds", type=int, default=None, help="seeds per augmentation group and base pair (default: 5 for default, 1 otherwise)")
+    build.add_argument("--limit", type=int, default=None, help="only the first N samples")
+    build.add_argument("--cache", type=Path, default=DEFAULT_CACHE, help=f"disparity cache folder (default: {DEFAULT_CACHE})")
+    build.add_argument("--no-progress", action="store_true", help="no progress bar")
+    build.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..dataset.algorithms import make_algorithm
+    from ..dataset.build import build_table, plan_samples
+    from ..dataset.sources import bases_for
+
+    algo_a, algo_b = make_algorithm(args.algo_a, "a"), make_algorithm(args.algo_b, "b")
+    bases, _ = bases_for(args.source)
+    seeds = args.seeds if args.seeds is not None else DEFAULT_SEEDS.get(args.source, 1)
+    plans = plan_samples(bases, seeds)[: args.limit]
+    build_table(plans, algo_a, algo_b, args.out, args.cache, progress=not args.no_progress)
+    return 0

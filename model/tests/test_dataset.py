@@ -1,0 +1,196 @@
+"""The labelled dataset: error metric, disparity files, augmentation, sources, algorithms, rebuild."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from predstereo.dataset.algorithms import Precomputed, Sgbm, make_algorithm
+from predstereo.dataset.augment import GROUPS, augment
+from predstereo.dataset.disparity_io import read_disparity, write_kitti_png, write_pfm
+from predstereo.dataset.metrics import fill_background, three_pixel_error
+from predstereo.dataset.sources import bases_for, kitti_bases, middlebury_bases
+from predstereo.errors import InputError
+from predstereo.paths import REPO_ROOT
+
+
+def reference_error(d: np.ndarray, gt: np.ndarray) -> float:
+    """Pixel by pixel, for already dense predictions."""
+    wrong = total = 0
+    for p, t in zip(d.ravel().tolist(), gt.ravel().tolist(), strict=True):
+        if not np.isfinite(t) or t <= 0:
+            continue
+        total += 1
+        wrong += abs(p - t) > 3 and abs(p - t) > 0.05 * t
+    return 100.0 * wrong / total
+
+
+def test_three_pixel_error_matches_a_pixel_loop() -> None:
+    rng = np.random.default_rng(0)
+    gt = rng.uniform(1, 120, (20, 30)).astype(np.float32)
+    gt[rng.random(gt.shape) < 0.3] = np.inf
+    d = (gt + rng.normal(0, 4, gt.shape)).astype(np.float32)
+    d[~np.isfinite(d)] = 5
+    d = np.clip(d, 0, None)  # dense: no filling involved
+    assert three_pixel_error(d, gt).error == pytest.approx(reference_error(d, gt))
+    # 3 px and 5 %: at gt = 100 an error of 4 is fine, 6 is wrong.
+    gt2 = np.full((1, 2), 100.0, np.float32)
+    assert three_pixel_error(np.array([[104.0, 106.0]], np.float32), gt2).error == 50.0
+
+
+def test_fill_background_as_the_kitti_devkit() -> None:
+    d = np.array([[-1, 5, -1, -1, 9, -1], [-1, -1, -1, -1, -1, -1], [3, -1, 7, 8, -1, 2]], np.float32)
+    filled = fill_background(d)
+    assert filled[0].tolist() == [5, 5, 5, 5, 9, 9]      # interior gap: the smaller neighbour; ends: the nearest
+    assert filled[2].tolist() == [3, 3, 7, 8, 2, 2]
+    assert filled[1].tolist() == [-1] * 6               # an empty interior row stays invalid, as in the devkit
+    score = three_pixel_error(d, np.full(d.shape, 5.0, np.float32))
+    assert score.density == pytest.approx(100 * 6 / 18)
+
+
+def test_disparity_files_round_trip(tmp_path: Path) -> None:
+    d = np.random.default_rng(1).uniform(0.5, 200, (7, 9)).astype(np.float32)
+    write_pfm(tmp_path / "d.pfm", d)
+    assert np.array_equal(read_disparity(tmp_path / "d.pfm"), d)
+    write_kitti_png(tmp_path / "d.png", d)
+    assert np.allclose(read_disparity(tmp_path / "d.png"), d, atol=1 / 256)
+    np.save(tmp_path / "d.npy", d)
+    assert np.array_equal(read_disparity(tmp_path / "d.npy"), d)
+    (tmp_path / "bad.pfm").write_bytes(b"P6\n1 1\n255\n")
+    with pytest.raises(InputError, match="PFM"):
+        read_disparity(tmp_path / "bad.pfm")
+
+
+@pytest.mark.parametrize("group", GROUPS)
+def test_augmentation_is_deterministic_and_identical_on_both_views(group: str) -> None:
+    rng = np.random.default_rng(2)
+    image = rng.integers(0, 256, (64, 96, 3), dtype=np.uint8)
+    a = augment(image, image, group, 3, 11)
+    b = augment(image, image, group, 3, 11)
+    assert np.array_equal(a.left, b.left) and np.array_equal(a.right, b.right)
+    assert a.params["group"] == group and a.params["seed"] == 11
+    if group == "night":  # each camera has its own sensor noise
+        assert np.abs(a.left.astype(int) - a.right.astype(int)).mean() < 2.5 * a.params["noise_sigma"]
+    else:
+        assert np.array_equal(a.left, a.right), "the same parameters on both views"
+    if group != "clean":
+        assert not np.array_equal(a.left, image)
+        assert not np.array_equal(augment(image, image, group, 3, 12).left, a.left), "another seed, another pair"
+
+
+def write_kitti_folder(root: Path, n: int = 2, bad_size: bool = False) -> Path:
+    rng = np.random.default_rng(3)
+    for sub in ("image_2", "image_3", "disp_occ_0"):
+        (root / "training" / sub).mkdir(parents=True, exist_ok=True)
+    for i in range(n):
+        name = f"{i:06d}_10.png"
+        left = rng.integers(0, 256, (40, 60, 3), dtype=np.uint8)
+        cv2.imwrite(str(root / "training" / "image_2" / name), left)
+        cv2.imwrite(str(root / "training" / "image_3" / name), np.roll(left, -4, axis=1))
+        gt = np.full((40, 61 if bad_size else 60), 4 * 256, np.uint16)
+        gt[:5] = 0
+        cv2.imwrite(str(root / "training" / "disp_occ_0" / name), gt)
+    return root
+
+
+def test_kitti_and_middlebury_layouts(tmp_path: Path) -> None:
+    bases = list(kitti_bases(write_kitti_folder(tmp_path / "kitti")))
+    assert len(bases) == 2 and bases[0].truth.shape == (40, 60)
+    assert np.isinf(bases[0].truth[:5]).all() and np.allclose(bases[0].truth[5:], 4.0)
+    with pytest.raises(InputError, match="disp_occ_0"):
+        list(kitti_bases(write_kitti_folder(tmp_path / "bad", bad_size=True)))
+    with pytest.raises(InputError, match="not a KITTI"):
+        list(kitti_bases(tmp_path))
+    scene = tmp_path / "mb" / "Toy-perfect"
+    scene.mkdir(parents=True)
+    image = np.random.default_rng(4).integers(0, 256, (30, 40, 3), dtype=np.uint8)
+    cv2.imwrite(str(scene / "im0.png"), image)
+    cv2.imwrite(str(scene / "im1.png"), image)
+    write_pfm(scene / "disp0.pfm", np.full((30, 40), 7.5, np.float32))
+    (mb,) = list(middlebury_bases(tmp_path / "mb"))
+    assert mb.name == "middlebury_Toy-perfect" and float(mb.truth[0, 0]) == 7.5
+    with pytest.raises(InputError, match="use default"):
+        bases_for("nowhere:/x")
+
+
+def test_sgbm_finds_a_known_shift_and_precomputed_maps(tmp_path: Path) -> None:
+    rng = np.random.default_rng(5)
+    texture = cv2.GaussianBlur(rng.integers(0, 256, (80, 200, 3), dtype=np.uint8), (3, 3), 0)
+    shift = 9
+    left, right = texture[:, :-shift].copy(), texture[:, shift:].copy()  # left(x) = right(x - shift)
+    d = Sgbm().compute(left, right)
+    assert np.median(d[10:-10, 140:-10]) == pytest.approx(shift, abs=0.5)
+    np.save(tmp_path / "s1.npy", np.full(left.shape[:2], 3.0, np.float32))
+    assert float(Precomputed(tmp_path).compute(left, right, "s1")[0, 0]) == 3.0
+    with pytest.raises(InputError, match="no disparity for sample"):
+        Precomputed(tmp_path).compute(left, right, "s2")
+    with pytest.raises(InputError, match="use psmnet"):
+        make_algorithm("sgbm", "a")
+
+
+def predstereo(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "predstereo", *args], capture_output=True, text=True, timeout=900)
+
+
+def test_dataset_cli_errors(tmp_path: Path) -> None:
+    for args, words in (
+        (["--source", "kitti:" + str(tmp_path)], "not a KITTI"),
+        (["--algo-b", "census"], "use sgbm"),
+        (["--source", "kitti:" + str(write_kitti_folder(tmp_path / "k", bad_size=True))], "ground truth"),
+    ):
+        done = predstereo("dataset", "build", "--out", str(tmp_path / "o.csv"), "--algo-a", f"dir:{tmp_path}", *args)
+        assert done.returncode == 2 and words in done.stderr and "Traceback" not in done.stderr, done.stderr
+
+
+def test_dataset_cli_with_precomputed_maps(tmp_path: Path) -> None:
+    kitti = write_kitti_folder(tmp_path / "kitti")
+    maps = tmp_path / "maps"
+    maps.mkdir()
+    for i in range(2):
+        for group in ("clean",):
+            np.save(maps / f"kitti_{i:06d}_10_{group}_s0_0.npy", np.full((40, 60), 4.0, np.float32))
+    out = tmp_path / "kitti.csv"
+    done = predstereo("dataset", "build", "--source", f"kitti:{kitti}", "--algo-a", f"dir:{maps}", "--seeds", "0",
+                      "--out", str(out), "--no-progress", "--cache", str(tmp_path / "cache"))
+    assert done.returncode == 0, done.stderr
+    rows = out.read_text().splitlines()
+    assert len(rows) == 3 and rows[1].split(",")[rows[0].split(",").index("err_a")] == "0.0"
+
+
+torch = pytest.importorskip("torch", reason="the cnn extra (make cnn) is not installed")
+
+
+def test_psmnet_weights_are_really_in_use() -> None:
+    from skimage import data
+
+    from predstereo.dataset.psmnet import PSMNetMatcher
+    from predstereo.dataset.sources import cropped, scaled, BasePair
+
+    left, right, truth = data.stereo_motorcycle()
+    half = scaled(BasePair("m", left, right, truth.astype(np.float32)), 0.5, "half")
+    crop = cropped(half, 0, 100, 250, 256, "crop")
+    error = three_pixel_error(PSMNetMatcher()(crop.left, crop.right), crop.truth).error
+    # Random weights give about 90 %; the KITTI checkpoint about 10 % on this pair.
+    assert error < 20.0, error
+
+
+def test_rebuilding_rows_matches_the_committed_table(tmp_path: Path) -> None:
+    from predstereo.dataset.algorithms import Psmnet
+    from predstereo.dataset.build import label_row, plan_samples, read_csv, DisparityCache
+    from predstereo.dataset.sources import default_bases
+
+    committed = {row["sample"]: row for row in read_csv(REPO_ROOT / "data" / "default.csv")}
+    plans = plan_samples(default_bases(), 5)
+    cache = DisparityCache(tmp_path)
+    for plan in (plans[0], plans[37], plans[-1]):
+        row = label_row(plan, Psmnet(), Sgbm(), cache)
+        want = committed[plan.name]
+        for key in ("B_L", "K_L", "B_R", "K_R", "N", "label"):
+            assert str(row[key]) == want[key], key
+        for key in ("err_a", "err_b", "confidence"):
+            assert row[key] == pytest.approx(float(want[key]), abs=0.05), key
