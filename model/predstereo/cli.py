@@ -8,10 +8,13 @@ from collections.abc import Sequence
 
 from . import __version__
 from .commands import dataset as dataset_cmd
+from .commands import evaluate as evaluate_cmd
 from .commands import export as export_cmd
 from .commands import features as features_cmd
 from .commands import predict as predict_cmd
+from .commands import run as run_cmd
 from .commands import sim as sim_cmd
+from .commands import train as train_cmd
 from .errors import InputError
 
 
@@ -19,7 +22,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="predstereo", description="PredStereo hardware predictor tools")
     parser.add_argument("--version", action="version", version=f"predstereo {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (features_cmd, predict_cmd, export_cmd, sim_cmd, dataset_cmd):
+    for module in (features_cmd, predict_cmd, export_cmd, sim_cmd, dataset_cmd, train_cmd, evaluate_cmd, run_cmd):
         module.register(commands)
     return parser
 

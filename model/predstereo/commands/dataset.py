@@ -20,11 +20,30 @@ def register(commands: argparse._SubParsersAction) -> None:
     build.add_argument("--algo-a", default="psmnet", help="psmnet or dir:PATH of precomputed maps (default: psmnet)")
     build.add_argument("--algo-b", default="sgbm", help="sgbm or dir:PATH of precomputed maps (default: sgbm)")
     build.add_argument("--out", type=Path, required=True, metavar="FILE.csv")
-    build.add_argument("--seeds", type=int, default=None, help="seeds per augmentation group and base pair (default: 5 for default, 1 otherwise)")
+    build.add_argument("--seeds", type=int, default=None,
+                       help="seeds per augmentation group and base pair (default: 5 for default, 1 otherwise)")
     build.add_argument("--limit", type=int, default=None, help="only the first N samples")
     build.add_argument("--cache", type=Path, default=DEFAULT_CACHE, help=f"disparity cache folder (default: {DEFAULT_CACHE})")
     build.add_argument("--no-progress", action="store_true", help="no progress bar")
     build.set_defaults(run=run)
+    summary = actions.add_parser("summary", help="per-group errors and wins of a labelled table, as Markdown")
+    summary.add_argument("table", type=Path, metavar="FILE.csv")
+    summary.set_defaults(run=run_summary)
+
+
+def run_summary(args: argparse.Namespace) -> int:
+    from ..dataset.build import read_csv
+    from ..dataset.summary import format_summary, group_summary
+    from ..errors import InputError
+
+    if not args.table.is_file():
+        raise InputError(f"{args.table}: no such file")
+    try:
+        rows = read_csv(args.table)
+        print(format_summary(group_summary(rows)))
+    except (KeyError, ValueError) as error:
+        raise InputError(f"{args.table}: not a PredStereo dataset table ({error})") from None
+    return 0
 
 
 def run(args: argparse.Namespace) -> int:

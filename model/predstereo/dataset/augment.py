@@ -15,8 +15,8 @@ severity and parameters.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import importlib.util
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import albumentations as A
@@ -47,7 +47,7 @@ def noise_field(rng: np.random.Generator, shape: tuple[int, int], scale: float) 
     total = np.zeros(shape, np.float32)
     weight = 0.0
     for octave in range(4):
-        cells = max(2, int(round(max(h, w) / (scale / 2**octave))))
+        cells = max(2, round(max(h, w) / (scale / 2**octave)))
         grid = rng.random((cells, cells)).astype(np.float32)
         total += cv2.resize(grid, (w, h), interpolation=cv2.INTER_CUBIC) / 2**octave
         weight += 1 / 2**octave

@@ -33,7 +33,7 @@ def check_sizes(name: str, left: np.ndarray, right: np.ndarray, truth: np.ndarra
 
 def scaled(pair: BasePair, scale: float, name: str) -> BasePair:
     """Images resized with area averaging; disparities resized nearest and scaled with the width."""
-    h, w = int(round(pair.left.shape[0] * scale)), int(round(pair.left.shape[1] * scale))
+    h, w = round(pair.left.shape[0] * scale), round(pair.left.shape[1] * scale)
     left, right = (cv2.resize(im, (w, h), interpolation=cv2.INTER_AREA) for im in (pair.left, pair.right))
     truth = cv2.resize(np.where(np.isfinite(pair.truth), pair.truth, 0).astype(np.float32), (w, h), interpolation=cv2.INTER_NEAREST)
     truth = np.where(truth > 0, truth * (w / pair.left.shape[1]), np.inf).astype(np.float32)

@@ -1,0 +1,1 @@
+"""Training the selection and confidence trees, and the paper's experiments."""

@@ -1,0 +1,133 @@
+"""`make report`: reports/evaluation.json, Markdown tables and PNG figures."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from sklearn.tree import plot_tree
+
+from ..constants import FEATURE_NAMES
+from .evaluate import DISTANCES_M, SCHEMES, evaluate, feature_use
+from .fit import fit_trees
+from .table import ALL_FEATURES, Table, load_table
+
+PAPER_TABLE3_MEAN = {"MLP": 73.8, "SVM": 74.28, "KNN": 73.1, "LR": 74.8, "AdaBoost": 77.1, "DT": 82.5}
+PAPER_TABLE6_MEAN = {"cnn": 11.47, "sgm": 6.19, "cnn_sgm": 7.28, "random": 8.36, "perfect": 4.79, "predict_all": 5.63,
+                     "predstereo": 5.02}
+
+
+def markdown_table(data: dict[str, dict[str, float]], groups: list[str], digits: int = 1, paper: dict | None = None) -> str:
+    head = ["method", *groups, "mean"] + (["paper mean"] if paper else [])
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for method, values in data.items():
+        cells = [method] + [f"{values[g]:.{digits}f}" for g in groups] + [f"{values['mean']:.{digits}f}"]
+        if paper:
+            cells.append(f"{paper.get(method, float('nan')):.2f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def bar_chart(data: dict[str, dict[str, float]], groups: list[str], title: str, ylabel: str, path: Path) -> None:
+    methods = list(data)
+    width = 0.8 / len(methods)
+    fig, ax = plt.subplots(figsize=(11, 4.2))
+    for i, method in enumerate(methods):
+        ax.bar(np.arange(len(groups) + 1) + i * width, [data[method][g] for g in [*groups, "mean"]], width, label=method)
+    ax.set_xticks(np.arange(len(groups) + 1) + 0.4 - width / 2, [*groups, "mean"])
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(ncol=len(methods), fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12))
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def safety_figure(buffer: dict[str, dict[str, float]], path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for scheme in ("cnn", "sgm", "predstereo", "perfect"):
+        ax.plot(DISTANCES_M, [buffer[scheme][str(z)] for z in DISTANCES_M], marker="o", label=scheme)
+    ax.set_xlabel("distance to the car ahead (m)")
+    ax.set_ylabel("cut in the 1.8 s safety buffer (ms)")
+    ax.set_title("Safety buffer at 70 km/h, KITTI camera (b = 0.54 m, f = 721 px)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def feature_figure(table: Table, path: Path) -> None:
+    counts = feature_use(table)
+    fig, ax = plt.subplots(figsize=(11, 4))
+    data = [counts[name] for name in ALL_FEATURES]
+    ax.violinplot(data, showmeans=True)
+    ax.set_xticks(range(1, len(ALL_FEATURES) + 1), ALL_FEATURES, rotation=30, ha="right")
+    ax.set_ylabel("times tested on a sample's path")
+    ax.set_title("Feature use on decision paths, depth-5 tree on all features (paper Fig. 1)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def tree_figure(table: Table, path: Path) -> None:
+    fitted = fit_trees(table)
+    fig, ax = plt.subplots(figsize=(16, 7))
+    plot_tree(fitted.selection, feature_names=list(FEATURE_NAMES), class_names=["CNN", "SGM"], filled=True, fontsize=7, ax=ax,
+              impurity=False, proportion=True)
+    ax.set_title("The shipped selection tree (rtl/init/sel_*.mem)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def write_reports(table_path: Path, out: Path) -> dict:
+    table = load_table(table_path)
+    result = evaluate(table)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "evaluation.json").write_text(json.dumps(result, indent=2) + "\n")
+    groups = table.group_names
+    md = [
+        "# PredStereo evaluation (leave-one-group-out)",
+        "",
+        f"Table: `{table_path.name}`, {result['samples']} samples, groups {', '.join(groups)}.",
+        "",
+        "## Table 3 — selection accuracy (%) of classifiers on B_L, K_L, B_R, K_R",
+        "",
+        markdown_table(result["table3"], groups, 1, PAPER_TABLE3_MEAN),
+        "",
+        "## Table 6 — mean 3-pixel error (%) of each scheme",
+        "",
+        markdown_table({s: result["table6"][s] for s in SCHEMES}, groups, 2, PAPER_TABLE6_MEAN),
+        "",
+        f"Selection accuracy {result['selection_accuracy']:.1f} % (paper 82.5 %); on the {result['crucial_frames']} crucial "
+        f"frames (errors more than {result['crucial_margin']:.0f} points apart) {result['crucial_accuracy']:.1f} % (paper 96.6 %).",
+        f"Confidence predictor: mean absolute error {result['confidence_mae']:.2f} points, "
+        f"{result['confidence_within_5']:.1f} % within 5 points.",
+        "",
+        "## Safety buffer (ms cut from 1.8 s at 70 km/h)",
+        "",
+        "| scheme | " + " | ".join(f"{z} m" for z in DISTANCES_M) + " |",
+        "|---|" + "---|" * len(DISTANCES_M),
+        *[f"| {s} | " + " | ".join(f"{result['safety_buffer_ms'][s][str(z)]:.0f}" for z in DISTANCES_M) + " |" for s in SCHEMES],
+        "",
+        "## Feature use on decision paths (share of samples whose path tests the feature, %)",
+        "",
+        "| " + " | ".join(ALL_FEATURES) + " |",
+        "|" + "---|" * len(ALL_FEATURES),
+        "| " + " | ".join(f"{result['feature_use'][f]:.0f}" for f in ALL_FEATURES) + " |",
+        "",
+    ]
+    (out / "evaluation.md").write_text("\n".join(md))
+    bar_chart(result["table3"], groups, "Table 3: selection accuracy per held-out group", "accuracy (%)", out / "table3.png")
+    bar_chart({s: result["table6"][s] for s in SCHEMES}, groups, "Table 6: mean 3-pixel error per held-out group", "3-pixel error (%)",
+              out / "table6.png")
+    safety_figure(result["safety_buffer_ms"], out / "safety_buffer.png")
+    feature_figure(table, out / "feature_use.png")
+    tree_figure(table, out / "selection_tree.png")
+    return result

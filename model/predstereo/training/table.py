@@ -1,0 +1,61 @@
+"""The labelled table as arrays for training and evaluation."""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..constants import FEATURE_NAMES
+from ..dataset.build import read_csv
+from ..errors import InputError
+
+ALL_FEATURES = (*FEATURE_NAMES, "brightness_L", "dark_pct_L", "brightness_R", "dark_pct_R",
+                "contrast_L", "contrast_R", "homogeneity_L", "homogeneity_R", "ssim")
+
+
+@dataclass(frozen=True)
+class Table:
+    names: list[str]
+    groups: np.ndarray      # augmentation group of each sample
+    x: np.ndarray           # (n, 4) integer hardware features
+    x_all: np.ndarray       # (n, 13) every feature PredictAll may use
+    err_a: np.ndarray
+    err_b: np.ndarray
+    label: np.ndarray       # 1 when B (SGM) is strictly better
+    confidence: np.ndarray  # 100 - error of the better algorithm
+    digest: str
+
+    @property
+    def group_names(self) -> list[str]:
+        return sorted(set(self.groups.tolist()))
+
+
+def load_table(path: Path) -> Table:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such file (build it with make dataset)")
+    try:
+        rows = read_csv(path)
+        if not rows:
+            raise InputError(f"{path}: the table has no samples")
+        table = Table(
+            names=[r["sample"] for r in rows],
+            groups=np.array([r["group"] for r in rows]),
+            x=np.array([[int(r[k]) for k in FEATURE_NAMES] for r in rows], np.int64),
+            x_all=np.array([[float(r[k]) for k in ALL_FEATURES] for r in rows], np.float64),
+            err_a=np.array([float(r["err_a"]) for r in rows]),
+            err_b=np.array([float(r["err_b"]) for r in rows]),
+            label=np.array([int(r["label"]) for r in rows], np.int64),
+            confidence=np.array([float(r["confidence"]) for r in rows]),
+            digest=hashlib.sha256(path.read_bytes()).hexdigest(),
+        )
+    except KeyError as error:
+        raise InputError(f"{path}: not a PredStereo dataset table (no column {error})") from None
+    except ValueError as error:
+        raise InputError(f"{path}: a value does not parse ({error})") from None
+    if len(table.group_names) < 2:
+        raise InputError(f"{path}: leave-one-group-out needs at least two groups, the table has {table.group_names}")
+    return table

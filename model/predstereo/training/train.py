@@ -1,0 +1,31 @@
+"""`make train`: fit the tree pair on the committed table and write it to rtl/init/."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ..export import export_trees
+from .fit import CONFIDENCE_GRID, SEED, SELECTION_GRID, fit_trees
+from .table import load_table
+
+
+def train(table_path: Path, out: Path) -> dict:
+    table = load_table(table_path)
+    fitted = fit_trees(table)
+    description = (f"{table_path.name}: {len(table.names)} samples in groups {', '.join(table.group_names)}; "
+                   "A = PSMNet (KITTI-2015 checkpoint), B = OpenCV StereoSGBM 3-way; labels and targets from the KITTI 3-pixel error")
+    extra = {
+        "dataset_sha256": table.digest,
+        "seed": SEED,
+        "hyper_parameters": {
+            "chosen_by": "leave-one-group-out cross-validation over the augmentation groups",
+            "selection": fitted.selection_params, "selection_grid": SELECTION_GRID,
+            "selection_cv_accuracy": round(fitted.selection_cv_accuracy, 6),
+            "confidence": fitted.confidence_params, "confidence_grid": CONFIDENCE_GRID,
+            "confidence_cv_mae": round(fitted.confidence_cv_mae, 6),
+        },
+    }
+    export_trees(fitted.selection, fitted.confidence, out, description, classes=("A: CNN (PSMNet)", "B: SGM (OpenCV SGBM)"),
+                 extra=extra)
+    return json.loads((out / "manifest.json").read_text())
