@@ -9,7 +9,7 @@
 `default_nettype none
 
 module predstereo_datapath #(
-    parameter         SQUARER     = "LUT",                     // squarer: "LUT" (product table) or "MUL"
+    parameter         SQUARER     = "MUL",                     // squarer: "MUL" (default, 7x smaller) or "LUT" (product table)
     parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
     parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
     parameter [15:0]  TREE_PIPE   = 16'h0020                   // adder-tree levels to register (bit 5: the sums)

@@ -10,7 +10,7 @@
 
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                         // width of N
-    parameter         SQUARER     = "LUT",                      // "LUT" or "MUL"
+    parameter         SQUARER     = "MUL",                      // "MUL" (default) or "LUT"
     parameter         ROM_FILE    = "rtl/init/product8x8.mem"   // product table for "LUT"
 ) (
     input  wire                     clk,

@@ -9,7 +9,7 @@
 `default_nettype none
 
 module predstereo_top #(
-    parameter         SQUARER          = "LUT",                      // "LUT" (product table) or "MUL"
+    parameter         SQUARER          = "MUL",                      // "MUL" (default: 7x smaller than the table) or "LUT"
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
     parameter [15:0]  TREE_PIPE        = 16'h0020,                   // adder-tree levels to register
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes

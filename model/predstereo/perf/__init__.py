@@ -1,0 +1,1 @@
+"""Synthesis, timing and performance measurements (issue: area, Fmax, clocks per frame)."""

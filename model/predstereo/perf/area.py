@@ -1,0 +1,83 @@
+"""`make area`: cells, transistor estimates and µm² per module and for the whole block.
+
+Writes reports/area.json and reports/area.md. Generic Yosys synthesis gives
+cell counts and `stat -tech cmos` transistor estimates; mapping to the OSU
+0.18 µm cells (with OpenSTA for a clock estimate) and to sky130_fd_sc_hd
+(area-only liberty from the LEF sizes) gives areas.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..paths import REPO_ROOT
+from .sky130_liberty import write_liberty
+from .synth import OSU018_LIB, SYNTH_DIR, prepare, sta_fmax, synthesize
+
+ROM = '"rtl/init/product8x8.mem"'
+MODULES = {
+    # Table 4's rows, as this design splits them.
+    "brightness: one 21x8 adder tree": ("predstereo_adder_tree", {}),
+    "dark region: detector (21 pixels)": ("predstereo_dark_detect", {}),
+    "dark region: popcount tree": ("predstereo_adder_tree", {"IN_WIDTH": 1}),
+    "line checks": ("predstereo_line_decode", {}),
+    "divider (shared)": ("predstereo_divider", {}),
+    "squarer MUL": ("predstereo_squarer", {"MODE": '"MUL"'}),
+    "brightness weights": ("predstereo_weight", {}),
+    "decision tree (one pass)": ("predstereo_tree", {}),
+    "predictor (tree, two passes)": ("predstereo_predictor", {}),
+    "frame accumulators + snapshot": ("predstereo_frame_acc", {}),
+    "register file": ("predstereo_regs", {}),
+    "whole block, squarer MUL": ("predstereo_top", {"SQUARER": '"MUL"'}),
+}
+SLOW_MODULES = {
+    "squarer LUT (with the 65536x16 table)": ("predstereo_squarer", {"MODE": '"LUT"', "ROM_FILE": ROM}),
+    "whole block, squarer LUT": ("predstereo_top", {"SQUARER": '"LUT"', "ROM_FILE": ROM}),
+}
+
+
+def measure(name: str, top: str, params: dict, folder: Path) -> dict:
+    tag = "".join(c if c.isalnum() else "_" for c in name)[:40]
+    generic = synthesize(top, params, None, folder, f"{tag}_generic")
+    osu = synthesize(top, params, "osu018.lib", folder, f"{tag}_osu018")
+    sky = synthesize(top, params, "sky130_hd_area.lib", folder, f"{tag}_sky130")
+    fmax = sta_fmax(folder / f"{tag}_osu018.v", top, folder / "osu018.lib")
+    return {"module": top, "parameters": params, "generic_cells": generic.cells,
+            # Yosys appends "+" when some cells (flip-flops) have no CMOS estimate: a lower bound.
+            "transistors": int(str(generic.transistors).rstrip("+")) if generic.transistors is not None else None,
+            "transistors_lower_bound": str(generic.transistors).endswith("+"),
+            "osu018_um2": osu.area_um2, "osu018_cells": osu.cells, "osu018_fmax_mhz": fmax, "sky130_hd_um2": sky.area_um2}
+
+
+def run(out: Path, include_table: bool = True, modules: dict | None = None, work: Path = SYNTH_DIR) -> dict:
+    if not OSU018_LIB.is_file():
+        raise InputError(f"{OSU018_LIB}: missing; install it with: sudo apt-get install -y qflow-tech-osu018 opensta")
+    folder = prepare(work)
+    shutil.copy(OSU018_LIB, folder / "osu018.lib")
+    write_liberty(folder / "sky130_hd_area.lib")
+    chosen = dict(modules if modules is not None else MODULES)
+    if include_table and modules is None:
+        chosen.update(SLOW_MODULES)
+    results = {}
+    for name, (top, params) in chosen.items():
+        print(f"synthesising {name} ...", file=sys.stderr, flush=True)
+        results[name] = measure(name, top, params, folder)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "area.json").write_text(json.dumps(results, indent=2) + "\n")
+    lines = ["# Area (Yosys; OSU 0.18 µm with OpenSTA; sky130_fd_sc_hd area-only)", "",
+             "| part | module | generic cells | transistors | OSU018 µm² | OSU018 Fmax MHz | sky130 hd µm² |",
+             "|---|---|---|---|---|---|---|"]
+    for name, r in results.items():
+        fmax = f"{r['osu018_fmax_mhz']:.0f}" if r["osu018_fmax_mhz"] else "-"
+        lines.append(f"| {name} | {r['module']} | {r['generic_cells']} | {r['transistors']} | {r['osu018_um2']:.0f} | {fmax} | "
+                     f"{r['sky130_hd_um2']:.0f} |")
+    (out / "area.md").write_text("\n".join(lines) + "\n")
+    return results
+
+
+if __name__ == "__main__":
+    run(REPO_ROOT / "reports", include_table="--no-table" not in sys.argv)
