@@ -83,7 +83,8 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
         rows[f"{width}x{height}"] = row
     icarus = frame_clocks(320, 240, "icarus")
     result = {"frames": rows, "fmax_mhz": fmax, "fmax_source": fmax_source,
-              "sim_speed_clocks_per_s": {"verilator": rows[f"{sizes[0][0]}x{sizes[0][1]}"]["sim_clocks_per_s"],
+              # Per run, start-up and APB loading included: the largest frame for Verilator, 320x240 for Icarus.
+              "sim_speed_clocks_per_s": {"verilator": max(rows.values(), key=lambda r: r["clocks"])["sim_clocks_per_s"],
                                          "icarus": icarus["sim_clocks_per_s"]},
               "model_ms_per_1242x375_pair": model_milliseconds()}
     out.mkdir(parents=True, exist_ok=True)
@@ -96,7 +97,8 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
         lines.append(f"| {name} | {r['beats']} | {r['clocks']} | {r['latency']} | {r['bound']} | {r['ms_at_fmax']} | "
                      f"{r['ms_at_1_2_ghz']} | {r['paper_ms'] or '-'} |")
     lines += ["", f"Simulation speed: Verilator {result['sim_speed_clocks_per_s']['verilator']:.0f} clocks/s, "
-              f"Icarus {result['sim_speed_clocks_per_s']['icarus']:.0f} clocks/s (wall clock, this machine).",
+              f"Icarus {result['sim_speed_clocks_per_s']['icarus']:.0f} clocks/s (wall clock on this machine, start-up included; "
+              "Verilator on the 3840x2160 frame, Icarus on 320x240).",
               f"Golden model: {result['model_ms_per_1242x375_pair']} ms per 1242x375 pair on one core (paper's block: 10 ms)."]
     (out / "bench.md").write_text("\n".join(lines) + "\n")
     plot(rows, out / "bench.png")

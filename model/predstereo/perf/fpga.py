@@ -38,7 +38,8 @@ def place_and_route(tag: str, seed: int, folder: Path) -> dict:
     env = dict(os.environ, XDG_CACHE_HOME=str(CACHE_DIR))
     report = f"{tag}_seed{seed}.report.json"
     done = subprocess.run([str(exe), "--85k", "--package", "CABGA381", "--json", f"{tag}.json", "--out-of-context",
-                           "--seed", str(seed), "--freq", "200", "--timing-allow-fail", "--report", report, "--log", f"{tag}_seed{seed}.pnr.log"],
+                           "--seed", str(seed), "--freq", "200", "--timing-allow-fail", "--report", report,
+                           "--log", f"{tag}_seed{seed}.pnr.log"],
                           cwd=folder, env=env, capture_output=True, text=True)
     if done.returncode != 0:
         raise InputError(f"nextpnr failed for {tag} seed {seed}; see {folder / (tag + f'_seed{seed}.pnr.log')}")
