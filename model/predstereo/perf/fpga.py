@@ -16,18 +16,14 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..paths import REPO_ROOT
-from .synth import CACHE_DIR, SYNTH_DIR, prepare, yosys
+from .synth import CACHE_DIR, SYNTH_DIR, elaboration, prepare, yosys
 
 SEEDS = (1, 2, 3)
 BUILDS = {"MUL": {"SQUARER": '"MUL"'}, "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'}}
 
 
 def synth_ecp5(tag: str, params: dict, folder: Path, top: str = "predstereo_top") -> None:
-    sources = " ".join(f"rtl/{p.name}" for p in sorted((folder / "rtl").glob("*.v")))
-    lines = [f"read_verilog {sources}"]
-    if params:
-        lines.append(f"chparam {' '.join(f'-set {k} {v}' for k, v in params.items())} {top}")
-    lines += [f"hierarchy -top {top}", f"synth_ecp5 -top {top} -json {tag}.json"]
+    lines = [*elaboration(top, params, folder), f"synth_ecp5 -top {top} -json {tag}.json"]
     yosys("\n".join(lines) + "\n", folder, f"{tag}_synth")
 
 

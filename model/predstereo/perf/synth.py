@@ -54,14 +54,19 @@ def yosys(script: str, folder: Path, log: str) -> None:
         raise InputError(f"yosys failed on {log}; see {folder / (log + '.log')}")
 
 
-def synthesize(top: str, parameters: dict[str, object], liberty: str | None, folder: Path, tag: str) -> SynthResult:
-    """Generic synthesis (cells, CMOS transistor estimate) or mapping to `liberty` (area in µm²)."""
+def elaboration(top: str, parameters: dict[str, object], folder: Path) -> list[str]:
+    """Yosys commands that read the RTL copy and elaborate `top` with `parameters`.
+    chparam takes quoted strings where hierarchy -chparam does not; string values arrive quoted."""
     sources = " ".join(f"rtl/{p.name}" for p in sorted((folder / "rtl").glob("*.v")))
-    # chparam takes quoted strings where hierarchy -chparam does not; string values arrive quoted.
     lines = [f"read_verilog {sources}"]
     if parameters:
         lines.append(f"chparam {' '.join(f'-set {k} {v}' for k, v in parameters.items())} {top}")
-    lines.append(f"hierarchy -top {top}")
+    return [*lines, f"hierarchy -top {top}"]
+
+
+def synthesize(top: str, parameters: dict[str, object], liberty: str | None, folder: Path, tag: str) -> SynthResult:
+    """Generic synthesis (cells, CMOS transistor estimate) or mapping to `liberty` (area in µm²)."""
+    lines = elaboration(top, parameters, folder)
     lines.append(f"synth -flatten -top {top}")
     if liberty is None:
         lines.append(f"tee -q -o {tag}.json stat -json -tech cmos")
