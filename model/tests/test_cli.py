@@ -3,20 +3,15 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
+from cli_run import predstereo
 from predstereo.features import pair_features
 from predstereo.imageio import load_rgb
 from predstereo.reference import float_features
-
-
-def predstereo(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "predstereo", *args], capture_output=True, text=True, timeout=600)
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> Path:

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
+from cli_run import predstereo
 from predstereo.dataset.algorithms import Precomputed, Sgbm, make_algorithm
 from predstereo.dataset.augment import GROUPS, augment
 from predstereo.dataset.disparity_io import read_disparity, write_kitti_png, write_pfm
@@ -130,9 +129,6 @@ def test_sgbm_finds_a_known_shift_and_precomputed_maps(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="use psmnet"):
         make_algorithm("sgbm", "a")
 
-
-def predstereo(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "predstereo", *args], capture_output=True, text=True, timeout=900)
 
 
 def test_dataset_cli_errors(tmp_path: Path) -> None:

@@ -10,16 +10,10 @@ import pytest
 from predstereo.errors import InputError
 from predstereo.export import confidence_tree, export_trees, selection_tree
 from predstereo.predictor import predict
+from predstereo.sim.randtree import clustered_features
 from predstereo.tree import THRESHOLD_MAX
 from predstereo.treefiles import TreePair, read_tree_files
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
-
-
-def random_features(rng: np.random.Generator, n: int, top: int = 1 << 20) -> np.ndarray:
-    # Clustered values, so trees get thresholds that sit between close neighbours.
-    centres = rng.integers(0, top, (8, 4))
-    x = centres[rng.integers(0, 8, n)] + rng.integers(-50, 50, (n, 4))
-    return np.clip(x, 0, top - 1)
 
 
 def boundary_points(estimator: object, base: np.ndarray, n_features: int) -> np.ndarray:
@@ -37,7 +31,7 @@ def boundary_points(estimator: object, base: np.ndarray, n_features: int) -> np.
 
 def fitted_pair(seed: int, depth: int = 5) -> tuple[DecisionTreeClassifier, DecisionTreeRegressor, np.ndarray]:
     rng = np.random.default_rng(seed)
-    x = random_features(rng, 400)
+    x = clustered_features(rng, 400)
     label = (x[:, 0] + rng.integers(0, 300000, 400) > x[:, 2]).astype(int)
     sel = DecisionTreeClassifier(max_depth=depth, random_state=seed).fit(x, label)
     conf_x = np.column_stack([x, sel.predict(x)])
@@ -50,7 +44,7 @@ def test_exported_trees_decide_as_sklearn(seed: int) -> None:
     sel, conf, x = fitted_pair(seed, depth=int(np.random.default_rng(seed).integers(1, 6)))
     pair = TreePair(selection_tree(sel), confidence_tree(conf))
     rng = np.random.default_rng(100 + seed)
-    probe = np.concatenate([x, random_features(rng, 500), boundary_points(sel, x, 4)])
+    probe = np.concatenate([x, clustered_features(rng, 500), boundary_points(sel, x, 4)])
     got = predict(pair, probe)
     assert np.array_equal(got.label, sel.predict(probe))
     conf_probe = np.column_stack([probe, got.label])
@@ -74,7 +68,7 @@ def test_files_round_trip(tmp_path: Path) -> None:
 
 def test_refusals() -> None:
     rng = np.random.default_rng(1)
-    x = random_features(rng, 300)
+    x = clustered_features(rng, 300)
     y2 = rng.integers(0, 2, 300)
     with pytest.raises(InputError, match="deep"):
         selection_tree(DecisionTreeClassifier(max_depth=8, random_state=0).fit(x, y2))
@@ -98,7 +92,7 @@ def test_refusals() -> None:
 
 def test_shallow_leaf_fills_every_slot_below() -> None:
     rng = np.random.default_rng(2)
-    x = random_features(rng, 200)
+    x = clustered_features(rng, 200)
     stump = DecisionTreeClassifier(max_depth=1).fit(x, (x[:, 1] > np.median(x[:, 1])).astype(int))
     tree = selection_tree(stump)
     assert set(tree.leaf_value[:16]) == {stump.predict(x[x[:, 1] <= stump.tree_.threshold[0]][:1])[0]}

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_run import predstereo
 from predstereo.paths import INIT_DIR, REPO_ROOT
 from predstereo.training.evaluate import BASELINE_M, FOCAL_PX, SCHEMES, safety_buffer
 from predstereo.training.table import load_table
@@ -17,9 +16,6 @@ from predstereo.treefiles import FILES, MANIFEST
 
 TABLE = REPO_ROOT / "data" / "default.csv"
 
-
-def predstereo(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "predstereo", *args], capture_output=True, text=True, timeout=900)
 
 
 def test_committed_table_is_large_enough() -> None:

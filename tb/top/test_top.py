@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import pyuvm
 from predstereo import regmap
+from predstereo.commands.sim import top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
-from predstereo.paths import INIT_DIR
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
 from predstereo.stream import Stream, pack_pair
@@ -212,6 +212,4 @@ class ThroughputTest(TopTest):
 
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top(sim: str) -> None:
-    params = {"SQUARER": "LUT", "ROM_FILE": str(INIT_DIR / "product8x8.mem")}
-    params.update({f"{n.upper()}_FILE": str(INIT_DIR / f"{n}.mem") for n in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves")})
-    run("predstereo_top", __file__, sim, params)
+    run("predstereo_top", __file__, sim, top_parameters("LUT"))

@@ -25,7 +25,7 @@ from predstereo.predictor import predict
 from predstereo.regmodel import RegisterModel
 from predstereo.sim.apb import ApbMaster
 from predstereo.sim.axis import StreamSource, never_idle, random_idle
-from predstereo.sim.bench import cycle, start_clock_and_reset
+from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.datapath import LATENCY_LIMIT
 from predstereo.sim.top import Result, ResultMonitor
 from predstereo.stream import Stream
@@ -267,6 +267,3 @@ class TopEnv(uvm_env):
         """Let every frame in flight come out."""
         for _ in range(clocks):
             await FallingEdge(cocotb.top.clk)
-
-    def now(self) -> int:
-        return cycle()

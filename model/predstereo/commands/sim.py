@@ -51,18 +51,17 @@ def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squa
     np.savez(beats_file, beats=beats, last=last)
     report_file.unlink(missing_ok=True)
     params = top_parameters(squarer)
+    folder = build_dir_for(TOP, sim, params, waves_requested())
     try:
         run_bench(TOP, "predstereo.sim.top_run", Path(__file__).parent, sim, parameters=params,
                   extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
                   quiet=True)
     except (SystemExit, RuntimeError) as error:
-        log = build_dir_for(TOP, sim, params, waves_requested()) / "sim.log"
-        raise InputError(f"the {sim} simulation failed ({error}); see {log}") from None
+        raise InputError(f"the {sim} simulation failed ({error}); see {folder / 'sim.log'}") from None
     if waves_requested():
-        folder = build_dir_for(TOP, sim, params, True)
         print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)
     if not report_file.exists():
-        raise InputError(f"the {sim} simulation wrote no report; see {build_dir_for(TOP, sim, params, waves_requested())}/sim.log")
+        raise InputError(f"the {sim} simulation wrote no report; see {folder / 'sim.log'}")
     return json.loads(report_file.read_text())
 
 

@@ -29,7 +29,8 @@ PAPER_CLOCK_HZ = 1.2e9
 
 def random_pair(width: int, height: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     rng = np.random.default_rng(seed)
-    return (rng.integers(0, 256, (height, width, 3), dtype=np.uint8) for _ in range(2))  # type: ignore[return-value]
+    left, right = (rng.integers(0, 256, (height, width, 3), dtype=np.uint8) for _ in range(2))
+    return left, right
 
 
 def frame_clocks(width: int, height: int, sim: str) -> dict:

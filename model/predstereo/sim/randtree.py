@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 
@@ -55,7 +53,3 @@ def boundary_vectors(tree: CompleteTree, base: np.ndarray, with_label: bool = Tr
             rows.append(row)
     return np.array(rows, np.int64).reshape(-1, base.shape[1])
 
-
-def sklearn_thresholds_floor(estimator: object) -> list[int]:
-    tree = estimator.tree_  # type: ignore[attr-defined]
-    return [math.floor(t) for t, left in zip(tree.threshold, tree.children_left, strict=True) if left != -1]
