@@ -1,18 +1,19 @@
 // PredStereo feature datapath: an AXI4-Stream of 128-byte beats in, the four
 // features of SPEC section 3, N and the error flags out with a valid pulse.
 //
-// Pipeline: input register -> line checks, masking, adder and popcount
-// trees (TREE_PIPE levels registered) -> frame accumulators -> snapshot ->
-// finaliser. The stream runs at one beat per clock; tready falls only when a
+// Pipeline: input register -> line checks (registered) -> masking, adder
+// and popcount trees (TREE_PIPE levels registered; the default, every sum
+// level, gives one carry chain a clock) -> frame accumulators (count stage,
+// sum stage) -> snapshot -> finaliser. The stream runs at one beat per clock; tready falls only when a
 // finished frame would have to wait for a finaliser still busy with the
 // frame before (a frame shorter than the finaliser's ~173 clocks).
 `default_nettype none
 
 module predstereo_datapath #(
-    parameter         SQUARER     = "MUL",                     // squarer: "MUL" (default, 7x smaller) or "LUT" (product table)
+    parameter         SQUARER     = "SERIAL",                  // squarer: "SERIAL" (default: smallest, fastest), "MUL" or "LUT" (product table)
     parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
     parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
-    parameter [15:0]  TREE_PIPE   = 16'h0020                   // adder-tree levels to register (bit 5: the sums)
+    parameter [15:0]  TREE_PIPE   = 16'h003E                   // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
 ) (
     input  wire                    clk,
     input  wire                    rst,
@@ -75,25 +76,50 @@ module predstereo_datapath #(
     end
   end
 
+  // The data register takes every clock: beat_valid_q says whether it holds
+  // a beat, and an enable would fan one handshake out to 1024 flops.
   always @(posedge clk) begin
-    if (beat_in) beat_q <= s_axis_tdata;
+    beat_q <= s_axis_tdata;
   end
 
-  // ----------------------------------------------------------- line stage
-  wire [4:0]                 line_pixels;
-  wire [PIXELS_PER_LINE-1:0] slot_valid;
-  wire                       line_proto_error;
+  // ---------------------------------------------------------- line decode
+  // The status checks take a clock of their own; the pixel bytes wait
+  // beside them.
+  wire [4:0]                 decoded_pixels;
+  wire [PIXELS_PER_LINE-1:0] decoded_slots_l, decoded_slots_r;
+  wire                       decoded_proto_error;
 
   predstereo_line_decode #(
       .PIXELS_PER_LINE(PIXELS_PER_LINE)
   ) u_decode (
-      .status_l   (beat_q[LINE_BITS-1 -: 8]),
-      .status_r   (beat_q[2*LINE_BITS-1 -: 8]),
-      .last       (beat_last_q),
-      .pixel_count(line_pixels),
-      .slot_valid (slot_valid),
-      .proto_error(line_proto_error)
+      .status_l    (beat_q[LINE_BITS-1 -: 8]),
+      .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
+      .last        (beat_last_q),
+      .pixel_count (decoded_pixels),
+      .slot_valid_l(decoded_slots_l),
+      .slot_valid_r(decoded_slots_r),
+      .proto_error (decoded_proto_error)
   );
+
+  reg [DATA_BITS-1:0]       left_q, right_q;
+  reg [PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
+  reg [4:0]                 line_pixels_q;
+  reg                       line_proto_q, line_last_q, line_valid_q;
+  always @(posedge clk) begin
+    left_q        <= beat_q[0 +: DATA_BITS];
+    right_q       <= beat_q[LINE_BITS +: DATA_BITS];
+    slot_valid_l_q <= decoded_slots_l;
+    slot_valid_r_q <= decoded_slots_r;
+    line_pixels_q <= decoded_pixels;
+    line_proto_q  <= decoded_proto_error;
+    line_last_q   <= beat_last_q;
+  end
+  always @(posedge clk) begin
+    if (rst) line_valid_q <= 1'b0;
+    else     line_valid_q <= beat_valid_q;
+  end
+
+  // ----------------------------------------------------------- line stats
 
   wire [SUM_WIDTH-1:0]   l_red, l_green, l_blue, r_red, r_green, r_blue;
   wire [COUNT_WIDTH-1:0] l_dark, r_dark;
@@ -103,8 +129,8 @@ module predstereo_datapath #(
       .TREE_PIPE      (TREE_PIPE)
   ) u_stats_l (
       .clk       (clk),
-      .channels  (beat_q[0 +: DATA_BITS]),
-      .slot_valid(slot_valid),
+      .channels  (left_q),
+      .slot_valid(slot_valid_l_q),
       .sum_red   (l_red),
       .sum_green (l_green),
       .sum_blue  (l_blue),
@@ -116,8 +142,8 @@ module predstereo_datapath #(
       .TREE_PIPE      (TREE_PIPE)
   ) u_stats_r (
       .clk       (clk),
-      .channels  (beat_q[LINE_BITS +: DATA_BITS]),
-      .slot_valid(slot_valid),
+      .channels  (right_q),
+      .slot_valid(slot_valid_r_q),
       .sum_red   (r_red),
       .sum_green (r_green),
       .sum_blue  (r_blue),
@@ -133,7 +159,7 @@ module predstereo_datapath #(
   ) u_side (
       .clk     (clk),
       .rst     (rst),
-      .in_bits ({beat_valid_q, beat_last_q, line_proto_error, line_pixels}),
+      .in_bits ({line_valid_q, line_last_q, line_proto_q, line_pixels_q}),
       .out_bits({tree_valid, tree_last, tree_proto_error, tree_pixels})
   );
 
@@ -226,7 +252,7 @@ module predstereo_datapath #(
     else     valid_q <= finaliser_done;
   end
 
-  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid_q;
+  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid_q || line_valid_q;
   assign feat_valid       = valid_q;
   assign feat_pixels      = pixels_q;
   assign feat_proto_error = proto_error_q;

@@ -3,14 +3,15 @@
 //
 // Eight divisions run back to back: K_L, then the means of R, G, B of the
 // left image, then the same for the right. Each mean goes to the squarer
-// and the weighted square into the MAC while the divider already works on
-// the next division, so the whole frame costs 8 divisions plus one squarer
-// latency (FINALISE_CLOCKS below) whatever the frame size.
+// and the square into the bit-serial weighting while the divider already
+// works on the next division, so the whole frame costs one launch clock,
+// 8 divisions, one squarer latency and one weighting whatever the frame
+// size.
 `default_nettype none
 
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                         // width of N
-    parameter         SQUARER     = "MUL",                      // "MUL" (default) or "LUT"
+    parameter         SQUARER     = "SERIAL",                   // "SERIAL" (default), "MUL" or "LUT"
     parameter         ROM_FILE    = "rtl/init/product8x8.mem"   // product table for "LUT"
 ) (
     input  wire                     clk,
@@ -37,37 +38,41 @@ module predstereo_finaliser #(
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
+  reg        first_q;      // launch the first division (its dividend is ready only now)
   reg  [2:0] step_q;       // division in flight: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
+  reg        no_pixels_q;
   reg  [19:0] brightness_l_q, dark_share_l_q, brightness_r_q, dark_share_r_q;
 
   wire        div_done;
   wire [QUOTIENT_WIDTH-1:0] div_quotient;
-  wire        div_start = (start && !running_q) || (div_done && step_q != 3'd7);
-  wire [2:0]  next_step = running_q ? step_q + 3'd1 : 3'd0;
+  wire        div_start = first_q || (div_done && step_q != 3'd7);
 
   // A frame of rejected lines only has N = 0: every feature is then 0.
-  wire        no_pixels = (pixels == {PIXEL_WIDTH{1'b0}});
-  wire [QUOTIENT_WIDTH-1:0] result = no_pixels ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
+  wire [QUOTIENT_WIDTH-1:0] result = no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
 
-  reg [PIXEL_WIDTH+7:0] sum_sel;
-  reg [PIXEL_WIDTH-1:0] dark_sel;
-  always @(*) begin
-    case (next_step)
-      3'd1:    sum_sel = sum_l_red;
-      3'd2:    sum_sel = sum_l_green;
-      3'd3:    sum_sel = sum_l_blue;
-      3'd5:    sum_sel = sum_r_red;
-      3'd6:    sum_sel = sum_r_green;
-      default: sum_sel = sum_r_blue;
-    endcase
-    dark_sel = next_step[2] ? dark_r : dark_l;
+  // The next division's dividend is built a division ahead, in a register,
+  // so that a launch costs no logic: division 0 while idle, k + 1 while k
+  // runs. upcoming_q is that division, one-hot, so the choice is an AND-OR
+  // of eight sources (two LUT levels) instead of an increment and a mux.
+  reg [7:0] upcoming_q;
+  localparam integer PAD_MEAN = DIVIDEND_WIDTH - (PIXEL_WIDTH + 8) - 8;
+  localparam integer PAD_DARK = DIVIDEND_WIDTH - PIXEL_WIDTH - 19;
+  function [DIVIDEND_WIDTH-1:0] mean_dividend(input [PIXEL_WIDTH+7:0] sum, input pick);
+    mean_dividend = {DIVIDEND_WIDTH{pick}} & {{PAD_MEAN{1'b0}}, sum, 8'd0};    // S * 2^8
+  endfunction
+  function [DIVIDEND_WIDTH-1:0] dark_dividend(input [PIXEL_WIDTH-1:0] dark, input pick);
+    dark_dividend = {DIVIDEND_WIDTH{pick}} & {{PAD_DARK{1'b0}}, dark, 19'd0};  // D * 2^19
+  endfunction
+
+  reg [DIVIDEND_WIDTH-1:0] dividend_q;
+  always @(posedge clk) begin
+    dividend_q <= dark_dividend(dark_l, upcoming_q[0]) | mean_dividend(sum_l_red, upcoming_q[1]) |
+                  mean_dividend(sum_l_green, upcoming_q[2]) | mean_dividend(sum_l_blue, upcoming_q[3]) |
+                  dark_dividend(dark_r, upcoming_q[4]) | mean_dividend(sum_r_red, upcoming_q[5]) |
+                  mean_dividend(sum_r_green, upcoming_q[6]) | mean_dividend(sum_r_blue, upcoming_q[7]);
+    no_pixels_q <= (pixels == {PIXEL_WIDTH{1'b0}});
   end
-
-  // m = S * 2^8 / N and K = D * 2^19 / N, both padded to the divider's width.
-  wire [DIVIDEND_WIDTH-1:0] mean_dividend = {4'd0, sum_sel, 8'd0};
-  wire [DIVIDEND_WIDTH-1:0] dark_dividend = {1'b0, dark_sel, 19'd0};
-  wire [DIVIDEND_WIDTH-1:0] dividend = (next_step[1:0] == 2'd0) ? dark_dividend : mean_dividend;
 
   predstereo_divider #(
       .DIVISOR_WIDTH (PIXEL_WIDTH),
@@ -76,7 +81,7 @@ module predstereo_finaliser #(
       .clk     (clk),
       .rst     (rst),
       .start   (div_start),
-      .dividend(dividend),
+      .dividend(dividend_q),
       .divisor (pixels),
       .done    (div_done),
       .quotient(div_quotient)
@@ -86,6 +91,7 @@ module predstereo_finaliser #(
   wire        sq_done;
   wire [31:0] sq_square;
   reg  [2:0]  sq_step_q;   // which mean the squarer holds
+  reg  [2:0]  wt_step_q;   // which square the weighting adds
   wire        sq_start = div_done && (step_q[1:0] != 2'd0);
 
   predstereo_squarer #(
@@ -100,45 +106,54 @@ module predstereo_finaliser #(
       .square (sq_square)
   );
 
-  wire [39:0] weighted;
+  wire        wt_done;
+  // B = floor(sum / 2^20): the low 20 bits only feed carries inside the sum.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire [39:0] weighted_sum;
+  /* verilator lint_on UNUSEDSIGNAL */
   predstereo_weight u_weight (
-      .channel (sq_step_q[1:0] - 2'd1),
-      .square  (sq_square),
-      .weighted(weighted)
+      .clk    (clk),
+      .rst    (rst),
+      .load   (sq_done),
+      .restart(sq_step_q[1:0] == 2'd1),
+      .channel(sq_step_q[1:0] - 2'd1),
+      .square (sq_square),
+      .done   (wt_done),
+      .sum    (weighted_sum)
   );
-
-  reg  [39:0] mac_q;
-  wire [39:0] mac_sum = mac_q + weighted;
 
   always @(posedge clk) begin
     if (rst) begin
-      running_q <= 1'b0;
-      step_q    <= 3'd0;
-      done_q    <= 1'b0;
-      mac_q     <= 40'd0;
+      running_q  <= 1'b0;
+      first_q    <= 1'b0;
+      step_q     <= 3'd0;
+      done_q     <= 1'b0;
+      upcoming_q <= 8'd1;
     end else begin
-      done_q <= 1'b0;
-      if (div_start) step_q <= next_step;
+      done_q     <= 1'b0;
+      first_q    <= start && !running_q;
       if (start && !running_q) begin
-        running_q <= 1'b1;
-        mac_q     <= 40'd0;
+        running_q  <= 1'b1;
+        step_q     <= 3'd0;
+        upcoming_q <= 8'd2;
+      end else if (div_start && !first_q) begin
+        step_q     <= step_q + 3'd1;
+        upcoming_q <= {upcoming_q[6:0], upcoming_q[7]};  // after division 7 comes 0, as when idle
       end
-      if (sq_done) begin
-        mac_q <= (sq_step_q[1:0] == 2'd3) ? 40'd0 : mac_sum;
-        if (sq_step_q == 3'd7) begin
-          running_q <= 1'b0;
-          done_q    <= 1'b1;
-        end
+      if (wt_done && wt_step_q == 3'd7) begin
+        running_q <= 1'b0;
+        done_q    <= 1'b1;
       end
     end
   end
 
   always @(posedge clk) begin
     if (sq_start) sq_step_q <= step_q;
+    if (sq_done)  wt_step_q <= sq_step_q;
     if (div_done && step_q == 3'd0) dark_share_l_q <= result;
     if (div_done && step_q == 3'd4) dark_share_r_q <= result;
-    if (sq_done && sq_step_q == 3'd3) brightness_l_q <= mac_sum[39:20];
-    if (sq_done && sq_step_q == 3'd7) brightness_r_q <= mac_sum[39:20];
+    if (wt_done && wt_step_q == 3'd3) brightness_l_q <= weighted_sum[39:20];
+    if (wt_done && wt_step_q == 3'd7) brightness_r_q <= weighted_sum[39:20];
   end
 
   assign busy         = running_q;

@@ -1,9 +1,15 @@
 // Frame accumulators with a snapshot buffer (the "double buffer" of SPEC
-// section 6). Lines add into the accumulators; at the frame's last line the
-// totals move to the snapshot that the finaliser reads, and the
-// accumulators start the next frame on the following clock. If the
-// finaliser is still busy with the frame before, the finished totals wait
-// here (frame_waiting) and the stream is held off upstream.
+// section 6), in two register stages so that each clock holds one carry
+// chain:
+//   count stage   the frame's raw running pixel count decides, line by
+//                 line, whether the line is taken (N stays <= 2^PIXEL_WIDTH-1)
+//   sum stage     taken lines add into the accumulators; a frame's last
+//                 line leaves its totals there (frame_ready) and the
+//                 following clock moves them to the snapshot the finaliser
+//                 reads, while the accumulators already take the next frame
+// If the finaliser is still busy with the frame before, the finished totals
+// wait in the accumulators; the stream is held off upstream, so no line
+// arrives meanwhile.
 `default_nettype none
 
 module predstereo_frame_acc #(
@@ -48,22 +54,53 @@ module predstereo_frame_acc #(
   // Field order of the packed accumulator word, low to high:
   // N, L red, L green, L blue, L dark, R red, R green, R blue, R dark.
   localparam integer TOTAL_WIDTH = 3 * PIXEL_WIDTH + 6 * SUM_WIDTH;
+  localparam integer LINE_BITS   = 3 * COUNT_WIDTH + 6 * LINE_WIDTH;
 
-  reg  [TOTAL_WIDTH-1:0] acc_q;
-  reg  [TOTAL_WIDTH-1:0] snap_q;
-  reg                    proto_q, overflow_q;
-  reg                    snap_proto_q, snap_overflow_q;
-  reg                    waiting_q;
-  reg                    start_q;
+  // ---------------------------------------------------------- count stage
+  // The raw count runs over every line of the frame, taken or not. A line
+  // is taken while it keeps the count within range; the first one past it
+  // sets the frame's overflow, and it stops counting (the flag is sticky).
+  reg  [PIXEL_WIDTH:0] raw_q;
+  reg                  raw_overflow_q;
+  wire                 has_pixels = line_valid && (line_pixels != {COUNT_WIDTH{1'b0}});
+  wire [PIXEL_WIDTH:0] raw_next   = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
+  wire                 too_many   = has_pixels && (raw_overflow_q || raw_next[PIXEL_WIDTH]);
 
-  wire [PIXEL_WIDTH-1:0] acc_pixels = acc_q[0 +: PIXEL_WIDTH];
-  wire [PIXEL_WIDTH:0]   pixels_next = {1'b0, acc_pixels} + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
+  always @(posedge clk) begin
+    if (rst) begin
+      raw_q          <= {(PIXEL_WIDTH+1){1'b0}};
+      raw_overflow_q <= 1'b0;
+    end else if (line_valid) begin
+      if (line_last) begin
+        raw_q          <= {(PIXEL_WIDTH+1){1'b0}};
+        raw_overflow_q <= 1'b0;
+      end else begin
+        if (!raw_overflow_q) raw_q <= raw_next;
+        raw_overflow_q <= raw_overflow_q || too_many;
+      end
+    end
+  end
 
-  // Once a frame has overflowed it takes no more pixels (the flag is sticky).
-  wire has_pixels    = line_valid && (line_pixels != {COUNT_WIDTH{1'b0}}) && !overflow_q;
-  wire line_overflow = has_pixels && pixels_next[PIXEL_WIDTH];
-  wire accept        = has_pixels && !pixels_next[PIXEL_WIDTH];
+  reg                 taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q, taken_q;
+  reg [LINE_BITS-1:0] taken_line_q;
+  always @(posedge clk) begin
+    if (rst) begin
+      taken_valid_q <= 1'b0;
+      taken_q       <= 1'b0;
+    end else begin
+      taken_valid_q <= line_valid;
+      taken_q       <= has_pixels && !too_many;
+    end
+  end
+  always @(posedge clk) begin
+    taken_last_q     <= line_last;
+    taken_proto_q    <= line_proto_error;
+    taken_overflow_q <= too_many;
+    taken_line_q     <= {line_r_dark, line_r_blue, line_r_green, line_r_red,
+                         line_l_dark, line_l_blue, line_l_green, line_l_red, line_pixels};
+  end
 
+  // ------------------------------------------------------------ sum stage
   function [SUM_WIDTH-1:0] widen_sum(input [LINE_WIDTH-1:0] value);
     widen_sum = {{(SUM_WIDTH-LINE_WIDTH){1'b0}}, value};
   endfunction
@@ -71,12 +108,34 @@ module predstereo_frame_acc #(
     widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
   endfunction
 
+  // Unpack the taken line: counts are COUNT_WIDTH wide, sums LINE_WIDTH.
+  localparam integer R_RED = 2 * COUNT_WIDTH + 3 * LINE_WIDTH;
   wire [TOTAL_WIDTH-1:0] line_word = {
-      widen_count(line_r_dark), widen_sum(line_r_blue), widen_sum(line_r_green), widen_sum(line_r_red),
-      widen_count(line_l_dark), widen_sum(line_l_blue), widen_sum(line_l_green), widen_sum(line_l_red),
-      widen_count(line_pixels)};
+      widen_count(taken_line_q[R_RED + 3*LINE_WIDTH +: COUNT_WIDTH]),
+      widen_sum(taken_line_q[R_RED + 2*LINE_WIDTH +: LINE_WIDTH]),
+      widen_sum(taken_line_q[R_RED + 1*LINE_WIDTH +: LINE_WIDTH]),
+      widen_sum(taken_line_q[R_RED +: LINE_WIDTH]),
+      widen_count(taken_line_q[COUNT_WIDTH + 3*LINE_WIDTH +: COUNT_WIDTH]),
+      widen_sum(taken_line_q[COUNT_WIDTH + 2*LINE_WIDTH +: LINE_WIDTH]),
+      widen_sum(taken_line_q[COUNT_WIDTH + 1*LINE_WIDTH +: LINE_WIDTH]),
+      widen_sum(taken_line_q[COUNT_WIDTH +: LINE_WIDTH]),
+      widen_count(taken_line_q[0 +: COUNT_WIDTH])};
 
-  // Field-wise addition: no field can carry into the next, N <= 2^PIXEL_WIDTH - 1.
+  reg  [TOTAL_WIDTH-1:0] acc_q;
+  reg  [TOTAL_WIDTH-1:0] snap_q;
+  reg                    proto_q, overflow_q;
+  reg                    snap_proto_q, snap_overflow_q;
+  reg                    ready_q;   // acc_q holds a finished frame not yet handed over
+  reg                    start_q;
+
+  assign finaliser_free = !finaliser_busy && !start_q;
+  assign handover       = ready_q && finaliser_free;
+
+  // The adders see registers only; what to keep is chosen after them, so
+  // taken_q and ready_q (each gating all 264 accumulator bits) drive a
+  // multiplexer rather than sit in front of a carry chain. A finished
+  // frame is the base of nothing: the next frame's first line (at the
+  // earliest in the handover clock) starts from zero.
   wire [TOTAL_WIDTH-1:0] sum_word;
   genvar f;
   generate
@@ -85,47 +144,48 @@ module predstereo_frame_acc #(
                                  (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
                                             2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH;
       localparam integer WIDTH = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
+      // Field-wise: no field can carry into the next, N <= 2^PIXEL_WIDTH - 1.
       assign sum_word[LSB +: WIDTH] = acc_q[LSB +: WIDTH] + line_word[LSB +: WIDTH];
     end
   endgenerate
 
-  wire [TOTAL_WIDTH-1:0] total       = accept ? sum_word : acc_q;
-  wire                   total_proto = proto_q || (line_valid && line_proto_error);
-  wire                   total_ovf   = overflow_q || line_overflow;
+  reg [TOTAL_WIDTH-1:0] acc_next;
+  always @(*) begin
+    case ({ready_q, taken_q})
+      2'b00:   acc_next = acc_q;
+      2'b01:   acc_next = sum_word;
+      2'b10:   acc_next = {TOTAL_WIDTH{1'b0}};
+      default: acc_next = line_word;
+    endcase
+  end
 
-  assign finaliser_free = !finaliser_busy && !start_q;
-  wire   frame_done     = (line_valid && line_last) || waiting_q;
-  assign handover       = frame_done && finaliser_free;
+  // A waiting frame holds (no line arrives then); otherwise every clock
+  // takes the next state.
+  wire hold = ready_q && !finaliser_free;
 
   always @(posedge clk) begin
     if (rst) begin
       acc_q      <= {TOTAL_WIDTH{1'b0}};
       proto_q    <= 1'b0;
       overflow_q <= 1'b0;
-      waiting_q  <= 1'b0;
+      ready_q    <= 1'b0;
       start_q    <= 1'b0;
     end else begin
       start_q <= handover;
-      if (handover) begin
-        acc_q      <= {TOTAL_WIDTH{1'b0}};
-        proto_q    <= 1'b0;
-        overflow_q <= 1'b0;
-        waiting_q  <= 1'b0;
-      end else if (line_valid) begin
-        acc_q      <= total;
-        proto_q    <= total_proto;
-        overflow_q <= total_ovf;
-        waiting_q  <= line_last;
+      if (!hold) begin
+        acc_q      <= acc_next;
+        proto_q    <= (proto_q && !ready_q) || (taken_valid_q && taken_proto_q);
+        overflow_q <= (overflow_q && !ready_q) || (taken_valid_q && taken_overflow_q);
+        ready_q    <= taken_valid_q && taken_last_q;
       end
     end
   end
 
-  // While waiting no line arrives, so `total` is then the waiting frame itself.
   always @(posedge clk) begin
     if (handover) begin
-      snap_q          <= total;
-      snap_proto_q    <= total_proto;
-      snap_overflow_q <= total_ovf;
+      snap_q          <= acc_q;
+      snap_proto_q    <= proto_q;
+      snap_overflow_q <= overflow_q;
     end
   end
 

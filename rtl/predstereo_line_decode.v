@@ -1,8 +1,9 @@
 // ISP line interface checks (SPEC section 2): decodes the two status bytes
 // of a beat, flags protocol errors and says which pixel slots are valid.
 // A line whose counts are bad (0, above 21, or left and right differ)
-// carries no pixels; an EOF bit that disagrees with tlast only flags the
-// frame, because tlast alone ends it and so the block can never hang.
+// carries no pixels (pixel_count 0, and its slot mask is don't-care); an
+// EOF bit that disagrees with tlast only flags the frame, because tlast
+// alone ends it and so the block can never hang.
 `default_nettype none
 
 module predstereo_line_decode #(
@@ -12,7 +13,8 @@ module predstereo_line_decode #(
     input  wire [7:0]                 status_r,
     input  wire                       last,
     output wire [4:0]                 pixel_count,
-    output wire [PIXELS_PER_LINE-1:0] slot_valid,
+    output wire [PIXELS_PER_LINE-1:0] slot_valid_l,  // slots below the left count
+    output wire [PIXELS_PER_LINE-1:0] slot_valid_r,  // slots below the right count
     output wire                       proto_error
 );
 
@@ -21,9 +23,17 @@ module predstereo_line_decode #(
   wire       eof_l   = status_l[7];
   wire       eof_r   = status_r[7];
 
-  localparam [4:0] MAX_COUNT = PIXELS_PER_LINE[4:0];
+  // Range tests on a 5-bit count as constant lookups: Yosys would build a
+  // carry chain for `<=`, and these are single 5-input LUT functions.
+  function [31:0] count_mask(input integer low, input integer high);
+    integer v;
+    begin
+      for (v = 0; v < 32; v = v + 1) count_mask[v] = (v >= low) && (v <= high);
+    end
+  endfunction
+  localparam [31:0] IN_RANGE = count_mask(1, PIXELS_PER_LINE);
 
-  wire count_ok = (count_l == count_r) && (count_l != 5'd0) && (count_l <= MAX_COUNT);
+  wire count_ok = (count_l == count_r) && IN_RANGE[count_l];
   wire eof_ok   = (eof_l == eof_r) && (eof_l == last);
 
   // Bits 6:5 are reserved (SPEC: 0); they are not checked, so a later
@@ -35,10 +45,16 @@ module predstereo_line_decode #(
   assign pixel_count = count_ok ? count_l : 5'd0;
   assign proto_error = !(count_ok && eof_ok);
 
+  // Each image's slot mask follows its own count, one 5-input LUT a slot:
+  // a line whose counts are bad carries pixel_count 0 and is never
+  // accumulated, so what its masks say does not matter. Two masks, not one,
+  // halve the fanout of each mask bit (a mask bit gates 25 bits per image).
   genvar slot;
   generate
     for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
-      assign slot_valid[slot] = (pixel_count > slot);
+      localparam [31:0] COVERS = count_mask(slot + 1, 31);  // counts that include this slot
+      assign slot_valid_l[slot] = COVERS[count_l];
+      assign slot_valid_r[slot] = COVERS[count_r];
     end
   endgenerate
 

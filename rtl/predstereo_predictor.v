@@ -2,13 +2,23 @@
 // Pass 1 runs the tree on the selection bank and gives the label; pass 2
 // runs the same comparators and multiplexers on the confidence bank, with
 // the label as feature 4, and gives the confidence. Sharing the tree is the
-// paper's choice: it costs one clock and saves 31 comparators.
+// paper's choice: it costs the wait for pass 1 and saves 31 comparators.
+//
+// Timing, with `start` high in clock s (features must hold until s + 10):
+//   s + 1   selection bank captured (tree load)
+//   s + 9   label out; confidence bank and CONF_MIN captured
+//   s + 17  confidence out
+//   s + 18  valid, label, confidence, low_conf
+// The tree's load and bank inputs come straight from registers: each fans
+// out to the ~970 capture flops, and a gate in front would not fit a clock.
+// In pass 1, feature 4 reads 0 (SPEC: the label means something in the
+// confidence bank only), so a selection node that tests it always goes left.
 `default_nettype none
 
 module predstereo_predictor (
     input  wire          clk,
     input  wire          rst,
-    input  wire          start,        // features valid; they hold until the next start
+    input  wire          start,        // features valid; they hold at least 11 clocks
     input  wire [79:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
     input  wire [712:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
     input  wire [31:0]   sel_leaves,   // 32 labels
@@ -22,11 +32,24 @@ module predstereo_predictor (
     output wire          low_conf
 );
 
-  reg       second_pass_q;
+  // Tree load to result: stage 1 capture ... stage 8 output.
+  localparam integer PASS_CLOCKS = 8;
+
+  // phase_q[p] is high p + 1 clocks after `start`.
+  reg [2*PASS_CLOCKS:0] phase_q;
+  wire sel_result  = phase_q[PASS_CLOCKS];      // pass 1 result out, pass 2 loads
+  wire conf_result = phase_q[2*PASS_CLOCKS];
+  reg  load_q, bank_q;
+
   reg       valid_q;
   reg       label_q;
   reg [7:0] confidence_q;
   reg       low_conf_q;
+  reg [7:0] conf_min_q;
+  // Feature 4: the label in pass 2 only. Each pass reads its features one
+  // clock after its load, when this register holds the label for pass 2
+  // and 0 for pass 1.
+  reg       feature4_q;
 
   wire [255:0] sel_leaves_wide;
   genvar j;
@@ -46,35 +69,47 @@ module predstereo_predictor (
       .FEATURE_WIDTH(20),
       .LEAF_WIDTH   (8)
   ) u_tree (
+      .clk       (clk),
+      .load      (load_q),
+      .bank      (bank_q),
+      .nodes_0   (sel_nodes),
+      .leaves_0  (sel_leaves_wide),
+      .nodes_1   (conf_nodes),
+      .leaves_1  (conf_leaves),
       .features  (features),
-      .label     (label_q),
-      .nodes     (second_pass_q ? conf_nodes : sel_nodes),
-      .leaves    (second_pass_q ? conf_leaves : sel_leaves_wide),
+      .label     (feature4_q),
       .leaf_index(leaf_index),
       .leaf_value(leaf_value)
   );
 
   always @(posedge clk) begin
     if (rst) begin
-      second_pass_q <= 1'b0;
-      valid_q       <= 1'b0;
+      phase_q    <= {(2*PASS_CLOCKS+1){1'b0}};
+      load_q     <= 1'b0;
+      bank_q     <= 1'b0;
+      valid_q    <= 1'b0;
+      feature4_q <= 1'b0;
     end else begin
-      valid_q       <= second_pass_q;
-      second_pass_q <= start && !second_pass_q;
+      phase_q    <= {phase_q[2*PASS_CLOCKS-1:0], start};
+      load_q     <= start || phase_q[PASS_CLOCKS-1];
+      bank_q     <= phase_q[PASS_CLOCKS-1];
+      valid_q    <= conf_result;
+      feature4_q <= sel_result && leaf_value[0];
     end
   end
 
   always @(posedge clk) begin
-    if (start && !second_pass_q) begin
+    if (sel_result) begin
       label_q    <= leaf_value[0];
+      conf_min_q <= conf_min;
     end
-    if (second_pass_q) begin
+    if (conf_result) begin
       confidence_q <= leaf_value;
-      low_conf_q   <= (leaf_value < conf_min);
+      low_conf_q   <= (leaf_value < conf_min_q);
     end
   end
 
-  assign busy       = second_pass_q;
+  assign busy       = |phase_q || load_q;
   assign valid      = valid_q;
   assign label      = label_q;
   assign confidence = confidence_q;

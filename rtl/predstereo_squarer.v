@@ -1,12 +1,18 @@
-// 16-bit squarer with a fixed 4-clock latency.
-// MODE "LUT": the paper's scheme, three lookups of the 8x8-bit product
-// table, A^2 = AL*AL + 2*(AH*AL)<<8 + (AH*AH)<<16, one lookup a clock.
-// MODE "MUL": a plain multiplier, delayed to the same latency so the two
-// modes are interchangeable clock for clock.
+// 16-bit squarer, the same latency in every mode so that builds are
+// interchangeable clock for clock:
+//   "LUT"    the paper's scheme: three lookups of the 8x8-bit product table,
+//            A^2 = AL*AL + 2*(AH*AL)<<8 + (AH*AH)<<16, one lookup a clock.
+//   "MUL"    a plain multiplier (on an FPGA, a DSP block).
+//   "SERIAL" shift-and-add, one operand bit a clock: one 32-bit adder, no
+//            multiplier and no table, and every clock holds a single carry
+//            chain. The finaliser needs a square only every division (21
+//            clocks), so the 18-clock latency costs nothing.
+// The square is taken LATENCY clocks after the operand and holds until the
+// next start; starts must be at least LATENCY + 1 clocks apart.
 `default_nettype none
 
 module predstereo_squarer #(
-    parameter MODE     = "LUT",                     // "LUT" (product table) or "MUL"
+    parameter MODE     = "LUT",                     // "LUT" (product table), "MUL" or "SERIAL"
     parameter ROM_FILE = "rtl/init/product8x8.mem"  // product table for MODE "LUT"
 ) (
     input  wire        clk,
@@ -17,19 +23,18 @@ module predstereo_squarer #(
     output wire [31:0] square
 );
 
-  reg [15:0] operand_q;
-  reg [3:0]  phase_q;   // one-hot: which lookup is in flight
-  reg [31:0] square_q;
-  reg        done_q;
+  // Edges from the one that takes the operand to the one after which
+  // `square` is final: SERIAL's set-up, its 16 partial products and its
+  // addend register.
+  localparam integer LATENCY = 18;
+
+  reg [15:0]      operand_q;
+  reg [LATENCY:0] phase_q;   // phase_q[p]: p clocks since the operand was taken
+  reg [31:0]      square_q;
 
   always @(posedge clk) begin
-    if (rst) begin
-      phase_q <= 4'd0;
-      done_q  <= 1'b0;
-    end else begin
-      phase_q <= {phase_q[2:0], start};
-      done_q  <= phase_q[3];
-    end
+    if (rst) phase_q <= {(LATENCY+1){1'b0}};
+    else     phase_q <= {phase_q[LATENCY-1:0], start};
   end
 
   always @(posedge clk) begin
@@ -57,14 +62,33 @@ module predstereo_squarer #(
         if (phase_q[2]) partial_q <= partial_q + {7'd0, product, 9'd0};
         if (phase_q[3]) square_q  <= partial_q + {product, 16'd0};
       end
-    end else begin : g_mul
+    end else if (MODE == "MUL") begin : g_mul
       always @(posedge clk) begin
         if (phase_q[3]) square_q <= operand_q * operand_q;
+      end
+    end else begin : g_serial
+      // Partial product k (operand bit k times operand << k) is formed in
+      // clock k + 1 after the operand and added in clock k + 2.
+      reg [15:0] bits_q;        // operand bits not yet used, next at bit 0
+      reg [31:0] multiple_q;    // operand << k
+      reg [31:0] addend_q;
+      always @(posedge clk) begin
+        if (phase_q[0]) begin
+          bits_q     <= operand_q;
+          multiple_q <= {16'd0, operand_q};
+          addend_q   <= 32'd0;
+          square_q   <= 32'd0;
+        end else begin
+          bits_q     <= bits_q >> 1;
+          multiple_q <= multiple_q << 1;
+          addend_q   <= bits_q[0] ? multiple_q : 32'd0;
+          square_q   <= square_q + addend_q;
+        end
       end
     end
   endgenerate
 
-  assign done   = done_q;
+  assign done   = phase_q[LATENCY];
   assign square = square_q;
 
 endmodule

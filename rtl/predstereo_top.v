@@ -9,9 +9,9 @@
 `default_nettype none
 
 module predstereo_top #(
-    parameter         SQUARER          = "MUL",                      // "MUL" (default: 7x smaller than the table) or "LUT"
+    parameter         SQUARER          = "SERIAL",                   // "SERIAL" (default: smallest and fastest), "MUL" or "LUT"
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
-    parameter [15:0]  TREE_PIPE        = 16'h0020,                   // adder-tree levels to register
+    parameter [15:0]  TREE_PIPE        = 16'h003E,                   // adder-tree levels to register (default: every sum level)
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes

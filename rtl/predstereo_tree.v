@@ -1,64 +1,137 @@
-// One pass of the depth-5 decision tree (SPEC section 4), as the paper
-// builds it: 31 node comparators working in parallel, feeding a
-// multiplexer tree that picks one of 32 leaves. Node slots are in heap
-// order (children of i at 2i+1 and 2i+2); go left when
-// x[feature] <= threshold. Features 5..7 read as 0.
+// The depth-5 decision tree of SPEC section 4, as the paper builds it: 31
+// node comparators working in parallel feed a multiplexer tree that picks
+// one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and
+// 2i+2); go left when x[feature] <= threshold. Features 5..7 read as 0.
+//
+// It holds two banks and runs one pass on either. The pass is cut into five
+// register stages so that no clock carries more than one carry chain or
+// one LUT level after a route (200 MHz on an ECP5):
+//   1     bank capture    load: node words and leaves of the chosen bank
+//   2     operand select  each node's feature value (features, label, 0)
+//   3     compare         31 x (operand > threshold)
+//   4..8  multiplexers    one tree depth a clock, from the leaves up
+// The captured bank holds until the next load, so features presented in
+// clock c (one vector a clock if wanted) come out in clock c + 7; a pass
+// started by `load` in clock c reads its features in c + 1 and its result
+// in c + 8.
 `default_nettype none
 
 module predstereo_tree #(
     parameter integer FEATURE_WIDTH = 20,  // width of features 0..3 and of a threshold
     parameter integer LEAF_WIDTH    = 8    // width of a leaf value
 ) (
+    input  wire                             clk,
+    input  wire                             load,        // capture the bank `bank` selects
+    input  wire                             bank,        // 0: nodes_0/leaves_0, 1: nodes_1/leaves_1
+    input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes_0,     // slot i: {feature[2:0], threshold}
+    input  wire [32*LEAF_WIDTH-1:0]         leaves_0,
+    input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes_1,
+    input  wire [32*LEAF_WIDTH-1:0]         leaves_1,
     input  wire [4*FEATURE_WIDTH-1:0]       features,    // B_L, K_L, B_R, K_R
     input  wire                             label,       // feature 4
-    input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes,       // slot i: {feature[2:0], threshold}
-    input  wire [32*LEAF_WIDTH-1:0]         leaves,
     output wire [4:0]                       leaf_index,
     output wire [LEAF_WIDTH-1:0]            leaf_value
 );
 
   localparam integer NODE_WIDTH = 3 + FEATURE_WIDTH;
 
-  wire [30:0] go_right;
+  // ------------------------------------------------ stage 1: bank capture
+  // Each node's feature number is captured decoded, one-hot over features
+  // 0..4 (all zero for 5..7, which read as 0): stage 2 is then an AND-OR of
+  // five sources, two LUT levels, and the decoders sit before the bank
+  // multiplexer, on the quiet register side.
+  function [4:0] one_hot(input [2:0] feature);
+    one_hot = (feature <= 3'd4) ? (5'd1 << feature) : 5'd0;
+  endfunction
 
-  genvar i, depth;
+  reg [31*FEATURE_WIDTH-1:0] thresholds_q;
+  reg [31*5-1:0]             selects_q;
+  reg [32*LEAF_WIDTH-1:0]    leaves_q;
+  always @(posedge clk) begin
+    if (load) leaves_q <= bank ? leaves_1 : leaves_0;
+  end
+
+  // --------------------------------- stages 2 and 3: operands, comparators
+  reg [30:0] go_right_q;
+
+  genvar i;
   generate
     for (i = 0; i < 31; i = i + 1) begin : g_node
-      wire [2:0]               feature   = nodes[i*NODE_WIDTH + FEATURE_WIDTH +: 3];
-      wire [FEATURE_WIDTH-1:0] threshold = nodes[i*NODE_WIDTH +: FEATURE_WIDTH];
-      reg  [FEATURE_WIDTH-1:0] operand;
-      always @(*) begin
-        case (feature)
-          3'd0:    operand = features[0*FEATURE_WIDTH +: FEATURE_WIDTH];
-          3'd1:    operand = features[1*FEATURE_WIDTH +: FEATURE_WIDTH];
-          3'd2:    operand = features[2*FEATURE_WIDTH +: FEATURE_WIDTH];
-          3'd3:    operand = features[3*FEATURE_WIDTH +: FEATURE_WIDTH];
-          3'd4:    operand = {{(FEATURE_WIDTH-1){1'b0}}, label};
-          default: operand = {FEATURE_WIDTH{1'b0}};
-        endcase
+      wire [4:0] select_0 = one_hot(nodes_0[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
+      wire [4:0] select_1 = one_hot(nodes_1[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
+      always @(posedge clk) begin
+        if (load) begin
+          selects_q[i*5 +: 5] <= bank ? select_1 : select_0;
+          thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
+                                                                 : nodes_0[i*NODE_WIDTH +: FEATURE_WIDTH];
+        end
       end
-      assign go_right[i] = (operand > threshold);
-    end
 
-    // Level d holds the 2^d subtrees rooted at depth d: the leaf value and
-    // leaf index each would pick. Level 5 is the leaves themselves.
+      wire [4:0]               select    = selects_q[i*5 +: 5];
+      wire [FEATURE_WIDTH-1:0] threshold = thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH];
+      reg  [FEATURE_WIDTH-1:0] operand_q;
+      // operand > threshold is the borrow of threshold - operand: taking it
+      // straight from the carry chain's last sum bit spares a LUT level.
+      wire [FEATURE_WIDTH:0]   difference = {1'b0, threshold} - {1'b0, operand_q};
+      always @(posedge clk) begin
+        operand_q <= ({FEATURE_WIDTH{select[0]}} & features[0*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[1]}} & features[1*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[2]}} & features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[3]}} & features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     {{(FEATURE_WIDTH-1){1'b0}}, select[4] & label};
+        go_right_q[i] <= difference[FEATURE_WIDTH];
+      end
+    end
+  endgenerate
+
+  // -------------------------------- stages 4 to 8: one tree depth each
+  // Level d holds the 2^d subtrees rooted at depth d: the leaf value and the
+  // leaf slot each picks, plus the comparator results of the nodes above,
+  // carried along. One 2:1 multiplexer level a clock keeps every path to a
+  // single LUT after a short route.
+  genvar depth;
+  generate
     for (depth = 5; depth >= 0; depth = depth - 1) begin : g_level
       localparam integer COUNT = 1 << depth;
+      localparam integer ABOVE = (COUNT > 1) ? COUNT - 1 : 1;  // nodes above depth d (at least 1 bit wide)
       wire [COUNT*LEAF_WIDTH-1:0] value;
       wire [COUNT*5-1:0]          index;
+      // The root has no node above it: its 1-bit upper_right is a placeholder.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [ABOVE-1:0]            upper_right;
+      /* verilator lint_on UNUSEDSIGNAL */
       if (depth == 5) begin : g_leaves
+        assign value       = leaves_q;
+        assign upper_right = go_right_q;
         for (i = 0; i < COUNT; i = i + 1) begin : g_leaf
-          assign value[i*LEAF_WIDTH +: LEAF_WIDTH] = leaves[i*LEAF_WIDTH +: LEAF_WIDTH];
           assign index[i*5 +: 5] = i[4:0];
         end
       end else begin : g_muxes
-        for (i = 0; i < COUNT; i = i + 1) begin : g_mux
-          // Node slot of subtree i at this depth: (2^depth - 1) + i.
-          wire right = go_right[COUNT - 1 + i];
-          assign value[i*LEAF_WIDTH +: LEAF_WIDTH] = right ? g_level[depth+1].value[(2*i+1)*LEAF_WIDTH +: LEAF_WIDTH]
-                                                           : g_level[depth+1].value[(2*i)*LEAF_WIDTH +: LEAF_WIDTH];
-          assign index[i*5 +: 5] = right ? g_level[depth+1].index[(2*i+1)*5 +: 5]
-                                         : g_level[depth+1].index[(2*i)*5 +: 5];
+        localparam integer BELOW = 2 * COUNT - 1;  // nodes above depth d + 1
+        wire [BELOW-1:0] right_in = g_level[depth+1].upper_right;
+        reg  [COUNT*LEAF_WIDTH-1:0] value_q;
+        reg  [COUNT*5-1:0]          index_q;
+        integer n;
+        always @(posedge clk) begin
+          for (n = 0; n < COUNT; n = n + 1) begin
+            // Node slot of subtree n at this depth: 2^depth - 1 + n.
+            if (right_in[COUNT-1+n]) begin
+              value_q[n*LEAF_WIDTH +: LEAF_WIDTH] <= g_level[depth+1].value[(2*n+1)*LEAF_WIDTH +: LEAF_WIDTH];
+              index_q[n*5 +: 5]                   <= g_level[depth+1].index[(2*n+1)*5 +: 5];
+            end else begin
+              value_q[n*LEAF_WIDTH +: LEAF_WIDTH] <= g_level[depth+1].value[(2*n)*LEAF_WIDTH +: LEAF_WIDTH];
+              index_q[n*5 +: 5]                   <= g_level[depth+1].index[(2*n)*5 +: 5];
+            end
+          end
+        end
+        assign value = value_q;
+        assign index = index_q;
+        if (depth > 0) begin : g_carry
+          reg [ABOVE-1:0] upper_right_q;
+          always @(posedge clk) upper_right_q <= right_in[ABOVE-1:0];
+          assign upper_right = upper_right_q;
+        end else begin : g_root
+          assign upper_right = 1'b0;
         end
       end
     end

@@ -1,24 +1,69 @@
-// Brightness weights as shift-and-add constants: 0.241, 0.691 and 0.068
-// times 256, rounded, are 62 = 64 - 2, 177 = 128 + 32 + 16 + 1 and
-// 17 = 16 + 1. They sum to 256, so a white frame gives the full scale.
+// Weighted sum of the three squared channel means, 62 m_r^2 + 177 m_g^2 +
+// 17 m_b^2, as shift-and-add: each square is added once per set bit of its
+// weight (0.241, 0.691 and 0.068 times 256, rounded: 62, 177, 17; they sum
+// to 256, so a white frame gives the full scale). One bit a clock, LSB
+// first: the squares arrive a division (over 20 clocks) apart, so eight
+// clocks each cost nothing, and each clock holds a single 40-bit add.
 `default_nettype none
 
 module predstereo_weight (
+    input  wire        clk,
+    input  wire        rst,
+    input  wire        load,      // a square to add
+    input  wire        restart,   // with load: this square starts a new sum
     input  wire [1:0]  channel,   // 0 red, 1 green, 2 blue
     input  wire [31:0] square,
-    output reg  [39:0] weighted
+    output wire        done,      // `sum` includes the last loaded square
+    output wire [39:0] sum
 );
 
-  wire [39:0] x = {8'd0, square};
+  // load in clock t: weight bit k is added in clock t + 2 + k, so the sum
+  // is final from clock t + 2 + 8.
+  localparam integer WEIGHT_BITS = 8;
+  localparam integer DONE_DELAY  = WEIGHT_BITS + 2;
 
+  reg [39:0]            shifted_q;   // square << k
+  reg [WEIGHT_BITS-1:0] weight_q;    // weight bits not yet added, next at bit 0
+  reg [39:0]            addend_q;
+  reg [39:0]            sum_q;
+  reg [DONE_DELAY-1:0]  pending_q;
+
+  reg [WEIGHT_BITS-1:0] weight;
   always @(*) begin
     case (channel)
-      2'd0:    weighted = (x << 6) - (x << 1);
-      2'd1:    weighted = (x << 7) + (x << 5) + (x << 4) + x;
-      2'd2:    weighted = (x << 4) + x;
-      default: weighted = 40'd0;
+      2'd0:    weight = 8'd62;
+      2'd1:    weight = 8'd177;
+      2'd2:    weight = 8'd17;
+      default: weight = 8'd0;
     endcase
   end
+
+  always @(posedge clk) begin
+    if (rst) begin
+      weight_q  <= {WEIGHT_BITS{1'b0}};
+      addend_q  <= 40'd0;
+      sum_q     <= 40'd0;
+      pending_q <= {DONE_DELAY{1'b0}};
+    end else begin
+      pending_q <= {pending_q[DONE_DELAY-2:0], load};
+      addend_q  <= weight_q[0] ? shifted_q : 40'd0;
+      if (load) begin
+        weight_q <= weight;
+        if (restart) sum_q <= 40'd0;
+        else         sum_q <= sum_q + addend_q;
+      end else begin
+        weight_q <= weight_q >> 1;
+        sum_q    <= sum_q + addend_q;
+      end
+    end
+  end
+
+  always @(posedge clk) begin
+    shifted_q <= load ? {8'd0, square} : (shifted_q << 1);
+  end
+
+  assign done = pending_q[DONE_DELAY-1];
+  assign sum  = sum_q;
 
 endmodule
 

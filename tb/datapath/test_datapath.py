@@ -100,7 +100,7 @@ async def sustained_throughput(dut: object) -> None:
     rng, _ = bench_rng(15)
     tb = make_tb(dut)
     await tb.start()
-    stream = concat([random_pair(rng, 64, 64 + 3 * i) for i in range(4)])
+    stream = concat([random_pair(rng, 64, 96 + 3 * i) for i in range(4)])
     await tb.send(stream)
     await tb.drain()
     tb.check()
@@ -144,23 +144,23 @@ REGULAR = ["random_small_frames", "extreme_frames", "protocol_errors", "tiny_fra
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("squarer", ["LUT", "MUL"])
+@pytest.mark.parametrize("squarer", ["LUT", "MUL", "SERIAL"])
 def test_datapath(sim: str, squarer: str) -> None:
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER=squarer), testcase=REGULAR)
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("tree_pipe", [0x00, 0x3F])
+@pytest.mark.parametrize("tree_pipe", [0x00, 0x20, 0x3F])
 def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     """Other adder-tree pipeline settings change latency, never results."""
-    params = bench_parameters(SQUARER="MUL", TREE_PIPE=tree_pipe)
+    params = bench_parameters(SQUARER="SERIAL", TREE_PIPE=tree_pipe)
     run("predstereo_datapath", __file__, sim, params, testcase=["random_small_frames", "sustained_throughput"])
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
 def test_datapath_overflow(sim: str) -> None:
     """A 10-bit pixel counter makes overflow cheap to reach; the logic is the same at 24 bits."""
-    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="MUL", PIXEL_WIDTH=10), testcase=["overflow"])
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PIXEL_WIDTH=10), testcase=["overflow"])
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
@@ -181,4 +181,4 @@ def test_datapath_overflow_24_bits() -> None:
     """Overflow at SPEC's 24-bit width: six frames of about 800,000 beats each.
     Verilator only: Icarus needs about 1 ms a clock on this design, 80 minutes
     here; the same RTL overflows at 10 bits on both simulators in make test."""
-    run("predstereo_datapath", __file__, "verilator", bench_parameters(SQUARER="MUL"), testcase=["overflow"])
+    run("predstereo_datapath", __file__, "verilator", bench_parameters(SQUARER="SERIAL"), testcase=["overflow"])

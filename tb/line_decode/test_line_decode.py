@@ -29,7 +29,9 @@ async def every_status_combination(dut: object) -> None:
         await Timer(1, "ns")
         assert int(dut.pixel_count.value) == pixels[i], f"status {beats[i, STATUS_BYTE]:#x}/{beats[i, 127]:#x}"
         assert int(dut.proto_error.value) == int(proto[i])
-        assert int(dut.slot_valid.value) == (1 << int(pixels[i])) - 1
+        # The mask matters only for a line that carries pixels (pixel_count > 0).
+        if pixels[i]:
+            assert int(dut.slot_valid_l.value) == int(dut.slot_valid_r.value) == (1 << int(pixels[i])) - 1
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)

@@ -41,9 +41,11 @@ from pyuvm import (
     uvm_tlm_analysis_fifo,
 )
 
-# Clocks from a result's valid edge R back to the edges its passes sample the registers.
-SELECTION_PASS_LAG = 2
-CONFIDENCE_PASS_LAG = 1
+# Clocks from a result's valid edge R back to the edges its passes sample the
+# registers (rtl/predstereo_predictor.v: banks captured at s + 1 and s + 9,
+# valid at s + 18, and one more register in the top).
+SELECTION_PASS_LAG = 17
+CONFIDENCE_PASS_LAG = 9
 
 
 class FrameItem(uvm_sequence_item):

@@ -1,11 +1,17 @@
-"""predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn."""
+"""predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn.
+
+The tree is an 8-stage pipeline with two banks: each check loads one tree into
+one bank (the other bank holds a different tree, which must not leak in),
+then streams one feature vector a clock and reads each leaf 7 clocks later.
+"""
 
 from __future__ import annotations
 
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import Timer
+from cocotb.triggers import FallingEdge
+from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
 from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
@@ -14,23 +20,42 @@ from predstereo.treefiles import node_words
 from tb_support import run
 
 TREES_PER_KIND = 12
+# Features presented in clock c come out in clock c + OPERAND_TO_LEAF (stages 2..8).
+OPERAND_TO_LEAF = 7
 
 
 def pack(values: list[int], width: int) -> int:
     return sum(int(v) << (width * i) for i, v in enumerate(values))
 
 
-async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Drive one tree and every row of x (5 columns: 4 features and the label); return the RTL's leaves."""
-    dut.nodes.value = pack(node_words(tree), 23)
-    dut.leaves.value = pack(list(tree.leaf_value), 8)
+async def load(dut: object, tree: CompleteTree, bank: int, other: CompleteTree) -> None:
+    """Put `tree` in `bank` and `other` in the other bank, and capture `bank`."""
+    for b, t in ((bank, tree), (1 - bank, other)):
+        getattr(dut, f"nodes_{b}").value = pack(node_words(t), 23)
+        getattr(dut, f"leaves_{b}").value = pack(list(t.leaf_value), 8)
+    dut.bank.value = bank
+    dut.load.value = 1
+    await FallingEdge(dut.clk)
+    dut.load.value = 0
+    # The captured bank must hold whatever the inputs do afterwards.
+    for b in (0, 1):
+        getattr(dut, f"nodes_{b}").value = pack(node_words(other), 23)
+        getattr(dut, f"leaves_{b}").value = pack(list(other.leaf_value), 8)
+
+
+async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Load one tree into a random bank and stream every row of x (4 features and the label); return the RTL's leaves."""
+    other = arbitrary_tree(rng, 255)
+    await load(dut, tree, int(rng.integers(0, 2)), other)
     index, value = [], []
-    for row in x:
-        dut.features.value = pack(list(row[:4]), 20)
-        dut.label.value = int(row[4])
-        await Timer(1, "ns")
-        index.append(int(dut.leaf_index.value))
-        value.append(int(dut.leaf_value.value))
+    for clock in range(len(x) + OPERAND_TO_LEAF):
+        if clock < len(x):
+            dut.features.value = pack(list(x[clock, :4]), 20)
+            dut.label.value = int(x[clock, 4])
+        if clock >= OPERAND_TO_LEAF:
+            index.append(int(dut.leaf_index.value))
+            value.append(int(dut.leaf_value.value))
+        await FallingEdge(dut.clk)
     got_index, got_value = np.array(index), np.array(value)
     want = tree.leaf_index(x)
     assert np.array_equal(got_index, want), f"leaf slots differ at rows {np.flatnonzero(got_index != want)[:5]}"
@@ -42,27 +67,29 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray) -> tuple[np
 async def sklearn_trees(dut: object) -> None:
     rng, seed = bench_rng(51)
     dut._log.info("seed %d", seed)
+    await start_clock_and_reset(dut)
     for _ in range(TREES_PER_KIND):
         pair, sel, conf, x = fitted_pair(rng)
         probe = np.column_stack([x[:60], np.zeros(60, np.int64)])
         probe = np.concatenate([probe, boundary_vectors(pair.selection, probe, with_label=False)])
-        _, labels = await check_tree(dut, pair.selection, probe)
+        _, labels = await check_tree(dut, pair.selection, probe, rng)
         assert np.array_equal(labels, sel.predict(probe[:, :4])), "selection tree differs from scikit-learn"
         conf_probe = np.column_stack([probe[:, :4], labels])
         conf_probe = np.concatenate([conf_probe, boundary_vectors(pair.confidence, conf_probe)])
-        _, confidences = await check_tree(dut, pair.confidence, conf_probe)
+        _, confidences = await check_tree(dut, pair.confidence, conf_probe, rng)
         assert np.array_equal(confidences, np.floor(conf.predict(conf_probe) + 0.5).astype(int))
 
 
 @cocotb.test(timeout_time=500, timeout_unit="ms")
 async def arbitrary_register_contents(dut: object) -> None:
     rng, _ = bench_rng(52)
+    await start_clock_and_reset(dut)
     for _ in range(TREES_PER_KIND):
         tree = arbitrary_tree(rng, 255)
         x = np.column_stack([rng.integers(0, 1 << 20, (80, 4)), rng.integers(0, 2, 80)])
         x = np.concatenate([x, boundary_vectors(tree, x), np.zeros((1, 5), np.int64), np.full((1, 5), (1 << 20) - 1)])
         x[:, 4] &= 1
-        await check_tree(dut, tree, x)
+        await check_tree(dut, tree, x, rng)
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)

@@ -29,8 +29,9 @@ def register(commands: argparse._SubParsersAction) -> None:
     add_tree_option(parser)
     parser.add_argument("--sim", choices=SIMULATORS, default="verilator",
                         help="simulator (default: verilator, about 8x faster than icarus on this design)")
-    parser.add_argument("--squarer", choices=("LUT", "MUL"), default="MUL",
-                        help="squarer build (default: MUL, 7x smaller than the product table; see docs/PERFORMANCE.md)")
+    parser.add_argument("--squarer", choices=("SERIAL", "MUL", "LUT"), default="SERIAL",
+                        help="squarer build (default: SERIAL, the smallest and the only one at 200 MHz on an ECP5; "
+                             "see docs/PERFORMANCE.md)")
     parser.add_argument("--json", action="store_true", help="print the comparison as JSON")
     parser.set_defaults(run=run)
 

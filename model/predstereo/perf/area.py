@@ -26,12 +26,14 @@ MODULES = {
     "dark region: popcount tree": ("predstereo_adder_tree", {"IN_WIDTH": 1}),
     "line checks": ("predstereo_line_decode", {}),
     "divider (shared)": ("predstereo_divider", {}),
+    "squarer SERIAL": ("predstereo_squarer", {"MODE": '"SERIAL"'}),
     "squarer MUL": ("predstereo_squarer", {"MODE": '"MUL"'}),
     "brightness weights": ("predstereo_weight", {}),
     "decision tree (one pass)": ("predstereo_tree", {}),
     "predictor (tree, two passes)": ("predstereo_predictor", {}),
     "frame accumulators + snapshot": ("predstereo_frame_acc", {}),
     "register file": ("predstereo_regs", {}),
+    "whole block, squarer SERIAL": ("predstereo_top", {"SQUARER": '"SERIAL"'}),
     "whole block, squarer MUL": ("predstereo_top", {"SQUARER": '"MUL"'}),
 }
 SLOW_MODULES = {

@@ -37,7 +37,7 @@ def frame_clocks(width: int, height: int, sim: str) -> dict:
     left, right = random_pair(width, height, width * height)
     stream = pack_pair(left, right)
     started = time.monotonic()
-    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "MUL")
+    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL")
     wall = time.monotonic() - started
     result = report["results"][0]
     beats = len(stream)
@@ -65,7 +65,7 @@ def fmax_mhz() -> tuple[float | None, str]:
         return json.loads(fpga.read_text()).get("fmax_mhz"), "ECP5 (reports/fpga.json)"
     area = REPO_ROOT / "reports" / "area.json"
     if area.is_file():
-        top = json.loads(area.read_text()).get("whole block, squarer MUL", {})
+        top = json.loads(area.read_text()).get("whole block, squarer SERIAL", {})
         return top.get("osu018_fmax_mhz"), "OSU 0.18 µm OpenSTA estimate (reports/area.json)"
     return None, "none measured"
 

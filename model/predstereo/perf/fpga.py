@@ -2,7 +2,7 @@
 
 Writes reports/fpga.json: LUT/FF/EBR/DSP use and Fmax per seed for each
 squarer choice, and `fmax_mhz`, the median over three seeds of the default
-(MUL) build.
+(SERIAL) build.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ from ..paths import REPO_ROOT
 from .synth import SYNTH_DIR, elaboration, prepare, yosys, yowasp_tool
 
 SEEDS = (1, 2, 3)
-BUILDS = {"MUL": {"SQUARER": '"MUL"'}, "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'}}
+BUILDS = {"SERIAL": {"SQUARER": '"SERIAL"'}, "MUL": {"SQUARER": '"MUL"'},
+          "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'}}
 
 
 def synth_ecp5(tag: str, params: dict, folder: Path, top: str = "predstereo_top") -> None:
@@ -60,7 +61,7 @@ def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "pred
         fmaxes = [r["fmax_mhz"] for r in runs if r["fmax_mhz"]]
         result["builds"][name] = {"runs": runs, "median_fmax_mhz": statistics.median(fmaxes) if fmaxes else None,
                                   "resources": summarize(runs[0]["utilization"])}
-    default = "MUL" if "MUL" in result["builds"] else next(iter(result["builds"]))
+    default = "SERIAL" if "SERIAL" in result["builds"] else next(iter(result["builds"]))
     result["fmax_mhz"] = result["builds"][default]["median_fmax_mhz"]
     result["fmax_build"] = default
     out.mkdir(parents=True, exist_ok=True)
