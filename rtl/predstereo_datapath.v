@@ -83,36 +83,31 @@ module predstereo_datapath #(
   end
 
   // ---------------------------------------------------------- line decode
-  // The status checks take a clock of their own; the pixel bytes wait
-  // beside them.
-  wire [4:0]                 decoded_pixels;
-  wire [PIXELS_PER_LINE-1:0] decoded_slots_l, decoded_slots_r;
-  wire                       decoded_proto_error;
+  // The status checks take a clock of their own (inside line_decode); the
+  // pixel bytes and the side-band wait beside them.
+  wire [4:0]                 line_pixels;
+  wire [PIXELS_PER_LINE-1:0] slot_valid_l, slot_valid_r;
+  wire                       line_proto_error;
 
   predstereo_line_decode #(
       .PIXELS_PER_LINE(PIXELS_PER_LINE)
   ) u_decode (
+      .clk         (clk),
       .status_l    (beat_q[LINE_BITS-1 -: 8]),
       .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
       .last        (beat_last_q),
-      .pixel_count (decoded_pixels),
-      .slot_valid_l(decoded_slots_l),
-      .slot_valid_r(decoded_slots_r),
-      .proto_error (decoded_proto_error)
+      .pixel_count (line_pixels),
+      .slot_valid_l(slot_valid_l),
+      .slot_valid_r(slot_valid_r),
+      .proto_error (line_proto_error)
   );
 
-  reg [DATA_BITS-1:0]       left_q, right_q;
-  reg [PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
-  reg [4:0]                 line_pixels_q;
-  reg                       line_proto_q, line_last_q, line_valid_q;
+  reg [DATA_BITS-1:0] left_q, right_q;
+  reg                 line_last_q, line_valid_q;
   always @(posedge clk) begin
-    left_q        <= beat_q[0 +: DATA_BITS];
-    right_q       <= beat_q[LINE_BITS +: DATA_BITS];
-    slot_valid_l_q <= decoded_slots_l;
-    slot_valid_r_q <= decoded_slots_r;
-    line_pixels_q <= decoded_pixels;
-    line_proto_q  <= decoded_proto_error;
-    line_last_q   <= beat_last_q;
+    left_q      <= beat_q[0 +: DATA_BITS];
+    right_q     <= beat_q[LINE_BITS +: DATA_BITS];
+    line_last_q <= beat_last_q;
   end
   always @(posedge clk) begin
     if (rst) line_valid_q <= 1'b0;
@@ -130,7 +125,7 @@ module predstereo_datapath #(
   ) u_stats_l (
       .clk       (clk),
       .channels  (left_q),
-      .slot_valid(slot_valid_l_q),
+      .slot_valid(slot_valid_l),
       .sum_red   (l_red),
       .sum_green (l_green),
       .sum_blue  (l_blue),
@@ -143,7 +138,7 @@ module predstereo_datapath #(
   ) u_stats_r (
       .clk       (clk),
       .channels  (right_q),
-      .slot_valid(slot_valid_r_q),
+      .slot_valid(slot_valid_r),
       .sum_red   (r_red),
       .sum_green (r_green),
       .sum_blue  (r_blue),
@@ -159,7 +154,7 @@ module predstereo_datapath #(
   ) u_side (
       .clk     (clk),
       .rst     (rst),
-      .in_bits ({line_valid_q, line_last_q, line_proto_q, line_pixels_q}),
+      .in_bits ({line_valid_q, line_last_q, line_proto_error, line_pixels}),
       .out_bits({tree_valid, tree_last, tree_proto_error, tree_pixels})
   );
 

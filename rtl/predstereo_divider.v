@@ -1,4 +1,4 @@
-// Restoring divider, one quotient bit per clock.
+// Non-restoring divider, one quotient bit per clock.
 // It divides a (DIVISOR_WIDTH + QUOTIENT_WIDTH)-bit dividend whose upper
 // DIVISOR_WIDTH bits are below the divisor, so the quotient fits
 // QUOTIENT_WIDTH bits and only QUOTIENT_WIDTH steps are needed. The
@@ -16,23 +16,39 @@ module predstereo_divider #(
     input  wire [DIVISOR_WIDTH+QUOTIENT_WIDTH-1:0] dividend,
     input  wire [DIVISOR_WIDTH-1:0]                divisor,
     output wire                                    done,
-    output wire [QUOTIENT_WIDTH-1:0]               quotient
+    output wire [QUOTIENT_WIDTH-1:0]               quotient   // valid in the clock done is high
 );
 
   localparam integer STEP_WIDTH = $clog2(QUOTIENT_WIDTH + 1);
+  localparam integer REM_WIDTH  = DIVISOR_WIDTH + 2;  // 2r + b in [-2D, 2D), signed
 
-  reg  [DIVISOR_WIDTH-1:0]  remainder_q;
-  reg  [QUOTIENT_WIDTH-1:0] shift_q;  // dividend bits shift out as quotient bits shift in
-  reg  [DIVISOR_WIDTH-1:0]  divisor_q;
+  // Non-restoring: the remainder may go negative, and the next step adds
+  // the divisor back instead of restoring first. Its sign (a register)
+  // chooses between +D and -D before the adder. Each step's result equals
+  // the restoring divider's trial difference, so the quotient bits
+  // (result >= 0) are the same.
+  //
+  // Nothing waits on the carry chain: the remainder register always takes
+  // the adder's sum (while idle the adder passes the dividend's upper bits
+  // through), and the quotient bits shift into a register of their own.
+  // The operands load while the divider is idle and freeze when it starts.
+  reg  [REM_WIDTH-2:0]      remainder_q;  // in [-D, D), two's complement
+  reg  [QUOTIENT_WIDTH-1:0] low_q;        // dividend bits still to bring down, next at the top
+  reg  [QUOTIENT_WIDTH-1:0] quotient_q;   // inverted quotient bits
+  reg  [REM_WIDTH-1:0]      plus_q, minus_q;  // +D and -D
   reg  [STEP_WIDTH-1:0]     steps_q;
   reg                       busy_q;
   reg                       done_q;
 
-  wire [DIVISOR_WIDTH:0] partial = {remainder_q, shift_q[QUOTIENT_WIDTH-1]};
-  wire [DIVISOR_WIDTH:0] trial   = partial - {1'b0, divisor_q};
-  // partial < 2 * divisor, so the difference lies in [-divisor, divisor)
-  // and its top bit is the borrow.
-  wire                   fits    = !trial[DIVISOR_WIDTH];
+  wire                 negative = remainder_q[REM_WIDTH-2];
+  wire [REM_WIDTH-1:0] partial  = busy_q ? {remainder_q, low_q[QUOTIENT_WIDTH-1]}
+                                         : {2'b00, dividend[QUOTIENT_WIDTH +: DIVISOR_WIDTH]};
+  wire [REM_WIDTH-1:0] addend   = !busy_q  ? {REM_WIDTH{1'b0}} :
+                                  negative ? plus_q : minus_q;
+  wire [REM_WIDTH-1:0] result   = partial + addend;
+  // result lies in [-D, D): REM_WIDTH - 1 bits hold it, and its sign is
+  // the inverted quotient bit (stored as is, inverted at the output).
+  wire                 borrow   = result[REM_WIDTH-2];
 
   always @(posedge clk) begin
     if (rst) begin
@@ -55,18 +71,24 @@ module predstereo_divider #(
   end
 
   always @(posedge clk) begin
-    if (start && !busy_q) begin
-      remainder_q <= dividend[QUOTIENT_WIDTH +: DIVISOR_WIDTH];
-      shift_q     <= dividend[QUOTIENT_WIDTH-1:0];
-      divisor_q   <= divisor;
-    end else if (busy_q) begin
-      remainder_q <= fits ? trial[DIVISOR_WIDTH-1:0] : partial[DIVISOR_WIDTH-1:0];
-      shift_q     <= {shift_q[QUOTIENT_WIDTH-2:0], fits};
+    remainder_q <= result[REM_WIDTH-2:0];
+    quotient_q  <= {quotient_q[QUOTIENT_WIDTH-2:0], borrow};
+    if (busy_q) begin
+      low_q <= {low_q[QUOTIENT_WIDTH-2:0], 1'b0};
+    end else begin
+      low_q   <= dividend[QUOTIENT_WIDTH-1:0];
+      plus_q  <= {2'b00, divisor};
+      minus_q <= -{2'b00, divisor};
     end
   end
 
+  // The top bit of the sum only repeats the sign.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire unused_top = result[REM_WIDTH-1];
+  /* verilator lint_on UNUSEDSIGNAL */
+
   assign done     = done_q;
-  assign quotient = shift_q;
+  assign quotient = ~quotient_q;
 
 endmodule
 

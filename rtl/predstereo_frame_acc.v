@@ -128,8 +128,13 @@ module predstereo_frame_acc #(
   reg                    ready_q;   // acc_q holds a finished frame not yet handed over
   reg                    start_q;
 
-  assign finaliser_free = !finaliser_busy && !start_q;
-  assign handover       = ready_q && finaliser_free;
+  // free_q is the finaliser's state a clock late, and never optimistic: a
+  // handover makes it 0 at once, and it turns 1 the clock after the
+  // finaliser drops busy. It is a register because it gates all 264
+  // accumulator bits; the late clock only delays a frame that waits.
+  reg free_q;
+  assign finaliser_free = free_q;
+  assign handover       = ready_q && free_q;
 
   // The adders see registers only; what to keep is chosen after them, so
   // taken_q and ready_q (each gating all 264 accumulator bits) drive a
@@ -170,8 +175,10 @@ module predstereo_frame_acc #(
       overflow_q <= 1'b0;
       ready_q    <= 1'b0;
       start_q    <= 1'b0;
+      free_q     <= 1'b1;  // the finaliser is idle after reset
     end else begin
       start_q <= handover;
+      free_q  <= !finaliser_busy && !start_q && !handover;
       if (!hold) begin
         acc_q      <= acc_next;
         proto_q    <= (proto_q && !ready_q) || (taken_valid_q && taken_proto_q);

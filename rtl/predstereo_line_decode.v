@@ -1,5 +1,9 @@
 // ISP line interface checks (SPEC section 2): decodes the two status bytes
 // of a beat, flags protocol errors and says which pixel slots are valid.
+// The checks are split around one register: before it, each partial test
+// (counts agree, count in range, EOF bits agree, slot masks) is at most two
+// LUT levels; after it, one LUT combines them. Outputs follow the inputs
+// by one clock.
 // A line whose counts are bad (0, above 21, or left and right differ)
 // carries no pixels (pixel_count 0, and its slot mask is don't-care); an
 // EOF bit that disagrees with tlast only flags the frame, because tlast
@@ -9,6 +13,7 @@
 module predstereo_line_decode #(
     parameter integer PIXELS_PER_LINE = 21  // pixel slots per 64-byte line
 ) (
+    input  wire                       clk,
     input  wire [7:0]                 status_l,
     input  wire [7:0]                 status_r,
     input  wire                       last,
@@ -33,8 +38,15 @@ module predstereo_line_decode #(
   endfunction
   localparam [31:0] IN_RANGE = count_mask(1, PIXELS_PER_LINE);
 
-  wire count_ok = (count_l == count_r) && IN_RANGE[count_l];
-  wire eof_ok   = (eof_l == eof_r) && (eof_l == last);
+  reg [4:0] count_q;
+  reg       agree_q, in_range_q, eof_ok_q;
+  always @(posedge clk) begin
+    count_q    <= count_l;
+    agree_q    <= (count_l == count_r);
+    in_range_q <= IN_RANGE[count_l];
+    eof_ok_q   <= (eof_l == eof_r) && (eof_l == last);
+  end
+  wire count_ok = agree_q && in_range_q;
 
   // Bits 6:5 are reserved (SPEC: 0); they are not checked, so a later
   // revision can give them a meaning without breaking this block.
@@ -42,21 +54,27 @@ module predstereo_line_decode #(
   wire [3:0] unused_reserved = {status_l[6:5], status_r[6:5]};
   /* verilator lint_on UNUSEDSIGNAL */
 
-  assign pixel_count = count_ok ? count_l : 5'd0;
-  assign proto_error = !(count_ok && eof_ok);
+  assign pixel_count = count_ok ? count_q : 5'd0;
+  assign proto_error = !(count_ok && eof_ok_q);
 
   // Each image's slot mask follows its own count, one 5-input LUT a slot:
   // a line whose counts are bad carries pixel_count 0 and is never
   // accumulated, so what its masks say does not matter. Two masks, not one,
   // halve the fanout of each mask bit (a mask bit gates 25 bits per image).
+  reg [PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
   genvar slot;
   generate
     for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
       localparam [31:0] COVERS = count_mask(slot + 1, 31);  // counts that include this slot
-      assign slot_valid_l[slot] = COVERS[count_l];
-      assign slot_valid_r[slot] = COVERS[count_r];
+      always @(posedge clk) begin
+        slot_valid_l_q[slot] <= COVERS[count_l];
+        slot_valid_r_q[slot] <= COVERS[count_r];
+      end
     end
   endgenerate
+
+  assign slot_valid_l = slot_valid_l_q;
+  assign slot_valid_r = slot_valid_r_q;
 
 endmodule
 

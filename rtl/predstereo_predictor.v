@@ -9,8 +9,8 @@
 //   s + 9   label out; confidence bank and CONF_MIN captured
 //   s + 17  confidence out
 //   s + 18  valid, label, confidence, low_conf
-// The tree's load and bank inputs come straight from registers: each fans
-// out to the ~970 capture flops, and a gate in front would not fit a clock.
+// The tree registers its load and bank inputs itself (in copies, for the
+// fan-out), so it captures a bank the clock after `load`.
 // In pass 1, feature 4 reads 0 (SPEC: the label means something in the
 // confidence bank only), so a selection node that tests it always goes left.
 `default_nettype none
@@ -32,14 +32,17 @@ module predstereo_predictor (
     output wire          low_conf
 );
 
-  // Tree load to result: stage 1 capture ... stage 8 output.
-  localparam integer PASS_CLOCKS = 8;
+  // Tree load to result: load register, stage 1 capture ... stage 8 output.
+  localparam integer PASS_CLOCKS = 9;
+  localparam integer LAST_PHASE  = 2 * PASS_CLOCKS - 2;
 
-  // phase_q[p] is high p + 1 clocks after `start`.
-  reg [2*PASS_CLOCKS:0] phase_q;
-  wire sel_result  = phase_q[PASS_CLOCKS];      // pass 1 result out, pass 2 loads
-  wire conf_result = phase_q[2*PASS_CLOCKS];
-  reg  load_q, bank_q;
+  // phase_q[p] is high p + 1 clocks after `start`. Pass 2 loads a clock
+  // before pass 1's result: the tree captures the bank a clock after its
+  // load, and reads the label (feature4_q) a clock after that.
+  reg [LAST_PHASE:0] phase_q;
+  wire conf_load   = phase_q[PASS_CLOCKS-2];
+  wire sel_result  = phase_q[PASS_CLOCKS-1];
+  wire conf_result = phase_q[LAST_PHASE];
 
   reg       valid_q;
   reg       label_q;
@@ -70,8 +73,8 @@ module predstereo_predictor (
       .LEAF_WIDTH   (8)
   ) u_tree (
       .clk       (clk),
-      .load      (load_q),
-      .bank      (bank_q),
+      .load      (start || conf_load),
+      .bank      (conf_load),
       .nodes_0   (sel_nodes),
       .leaves_0  (sel_leaves_wide),
       .nodes_1   (conf_nodes),
@@ -84,15 +87,11 @@ module predstereo_predictor (
 
   always @(posedge clk) begin
     if (rst) begin
-      phase_q    <= {(2*PASS_CLOCKS+1){1'b0}};
-      load_q     <= 1'b0;
-      bank_q     <= 1'b0;
+      phase_q    <= {(LAST_PHASE+1){1'b0}};
       valid_q    <= 1'b0;
       feature4_q <= 1'b0;
     end else begin
-      phase_q    <= {phase_q[2*PASS_CLOCKS-1:0], start};
-      load_q     <= start || phase_q[PASS_CLOCKS-1];
-      bank_q     <= phase_q[PASS_CLOCKS-1];
+      phase_q    <= {phase_q[LAST_PHASE-1:0], start};
       valid_q    <= conf_result;
       feature4_q <= sel_result && leaf_value[0];
     end
@@ -109,7 +108,7 @@ module predstereo_predictor (
     end
   end
 
-  assign busy       = |phase_q || load_q;
+  assign busy       = |phase_q;
   assign valid      = valid_q;
   assign label      = label_q;
   assign confidence = confidence_q;

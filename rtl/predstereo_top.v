@@ -47,14 +47,21 @@ module predstereo_top #(
   wire [712:0] sel_nodes, conf_nodes;
   wire [31:0]  sel_leaves;
   wire [255:0] conf_leaves;
-  wire        block_reset = rst || soft_reset;
+  // rst or a soft reset, registered once: it fans out to every flop of the
+  // datapath and the predictor, and a gate in front would not fit a clock.
+  // The block is therefore held one clock past rst and past a soft reset;
+  // tready stays low in that clock too, and a result the predictor still
+  // gives out then is dropped like every other result in flight.
+  reg         block_reset_q;
+  wire        block_reset = block_reset_q;
+  always @(posedge clk) block_reset_q <= rst || soft_reset;
 
   // ------------------------------------------------------- input gating
   reg  in_frame_q;   // a frame has begun and its tlast is not yet in
   reg  discard_q;    // dropping the rest of a frame cut by a soft reset
   wire dp_tready;
-  wire dp_tvalid = s_axis_tvalid && enable && !discard_q && !soft_reset;
-  assign s_axis_tready = !soft_reset && (discard_q || (enable && dp_tready));
+  wire dp_tvalid = s_axis_tvalid && enable && !discard_q && !soft_reset && !block_reset_q;
+  assign s_axis_tready = !soft_reset && !block_reset_q && (discard_q || (enable && dp_tready));
   wire handshake = s_axis_tvalid && s_axis_tready;
 
   always @(posedge clk) begin
@@ -145,7 +152,7 @@ module predstereo_top #(
       .prdata            (prdata),
       .pready            (pready),
       .pslverr           (pslverr),
-      .result_valid      (pred_valid),
+      .result_valid      (pred_valid && !block_reset_q),
       .result_label      (label),
       .result_conf       (confidence),
       .result_low_conf   (low_conf),
@@ -166,7 +173,7 @@ module predstereo_top #(
 
   reg valid_q;
   always @(posedge clk) begin
-    if (block_reset) valid_q <= 1'b0;
+    if (block_reset || soft_reset) valid_q <= 1'b0;
     else             valid_q <= pred_valid;
   end
 

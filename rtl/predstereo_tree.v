@@ -6,14 +6,15 @@
 // It holds two banks and runs one pass on either. The pass is cut into five
 // register stages so that no clock carries more than one carry chain or
 // one LUT level after a route (200 MHz on an ECP5):
-//   1     bank capture    load: node words and leaves of the chosen bank
+//   0     load, bank      registered, in copies (see below)
+//   1     bank capture    node words and leaves of the chosen bank
 //   2     operand select  each node's feature value (features, label, 0)
 //   3     compare         31 x (operand > threshold)
 //   4..8  multiplexers    one tree depth a clock, from the leaves up
 // The captured bank holds until the next load, so features presented in
 // clock c (one vector a clock if wanted) come out in clock c + 7; a pass
-// started by `load` in clock c reads its features in c + 1 and its result
-// in c + 8.
+// started by `load` in clock c captures the bank at the end of c + 1,
+// reads its features in c + 2 and has its result in c + 9.
 `default_nettype none
 
 module predstereo_tree #(
@@ -21,7 +22,7 @@ module predstereo_tree #(
     parameter integer LEAF_WIDTH    = 8    // width of a leaf value
 ) (
     input  wire                             clk,
-    input  wire                             load,        // capture the bank `bank` selects
+    input  wire                             load,        // capture, in the next clock, the bank `bank` selects
     input  wire                             bank,        // 0: nodes_0/leaves_0, 1: nodes_1/leaves_1
     input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes_0,     // slot i: {feature[2:0], threshold}
     input  wire [32*LEAF_WIDTH-1:0]         leaves_0,
@@ -44,11 +45,31 @@ module predstereo_tree #(
     one_hot = (feature <= 3'd4) ? (5'd1 << feature) : 5'd0;
   endfunction
 
+  // `load` and `bank` are registered here in COPIES copies, each steering
+  // a share of the ~1030 capture flops: one register could not reach them
+  // all within a clock. `keep` stops synthesis from merging the copies.
+  localparam integer COPIES = 8;  // 4 for the node words, 4 for the leaves
+  reg [COPIES-1:0] load_q, bank_q;
+  genvar c;
+  generate
+    for (c = 0; c < COPIES; c = c + 1) begin : g_copy
+      (* keep *) always @(posedge clk) begin
+        load_q[c] <= load;
+        bank_q[c] <= bank;
+      end
+    end
+  endgenerate
+
   reg [31*FEATURE_WIDTH-1:0] thresholds_q;
   reg [31*5-1:0]             selects_q;
   reg [32*LEAF_WIDTH-1:0]    leaves_q;
+  integer j;
   always @(posedge clk) begin
-    if (load) leaves_q <= bank ? leaves_1 : leaves_0;
+    for (j = 0; j < 32; j = j + 1) begin
+      if (load_q[4 + j/8])
+        leaves_q[j*LEAF_WIDTH +: LEAF_WIDTH] <= bank_q[4 + j/8] ? leaves_1[j*LEAF_WIDTH +: LEAF_WIDTH]
+                                                                 : leaves_0[j*LEAF_WIDTH +: LEAF_WIDTH];
+    end
   end
 
   // --------------------------------- stages 2 and 3: operands, comparators
@@ -60,10 +81,10 @@ module predstereo_tree #(
       wire [4:0] select_0 = one_hot(nodes_0[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
       wire [4:0] select_1 = one_hot(nodes_1[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
       always @(posedge clk) begin
-        if (load) begin
-          selects_q[i*5 +: 5] <= bank ? select_1 : select_0;
-          thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
-                                                                 : nodes_0[i*NODE_WIDTH +: FEATURE_WIDTH];
+        if (load_q[i/8]) begin
+          selects_q[i*5 +: 5] <= bank_q[i/8] ? select_1 : select_0;
+          thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank_q[i/8] ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
+                                                                        : nodes_0[i*NODE_WIDTH +: FEATURE_WIDTH];
         end
       end
 

@@ -1,13 +1,15 @@
-"""predstereo_line_decode: every pair of status bytes' counts and EOF bits, with and without tlast."""
+"""predstereo_line_decode: every pair of status bytes' counts and EOF bits, with and without tlast,
+one status a clock, each checked the clock after."""
 
 from __future__ import annotations
 
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import Timer
+from cocotb.triggers import FallingEdge
 from predstereo.constants import BEAT_BYTES, LINE_BYTES, STATUS_BYTE
 from predstereo.features import line_checks
+from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.runner import SIMULATORS
 from predstereo.stream import Stream
 from tb_support import run
@@ -22,11 +24,12 @@ async def every_status_combination(dut: object) -> None:
     beats[:, LINE_BYTES + STATUS_BYTE] = count_r | (eof_r << 7)
     stream = Stream(beats, last.astype(bool))
     pixels, proto = line_checks(stream)
+    await start_clock_and_reset(dut)
     for i in range(len(stream)):
         dut.status_l.value = int(beats[i, STATUS_BYTE])
         dut.status_r.value = int(beats[i, LINE_BYTES + STATUS_BYTE])
         dut.last.value = int(last[i])
-        await Timer(1, "ns")
+        await FallingEdge(dut.clk)
         assert int(dut.pixel_count.value) == pixels[i], f"status {beats[i, STATUS_BYTE]:#x}/{beats[i, 127]:#x}"
         assert int(dut.proto_error.value) == int(proto[i])
         # The mask matters only for a line that carries pixels (pixel_count > 0).

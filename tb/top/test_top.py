@@ -199,11 +199,11 @@ class SoftResetTest(TopTest):
 
 @pyuvm.test(timeout_time=2000, timeout_unit="ms")
 class ThroughputTest(TopTest):
-    """Frames of at least 174 beats with a source that never idles: one beat every clock, across frames."""
+    """Frames longer than the finaliser's run (215+ beats) with a source that never idles: one beat every clock, across frames."""
 
     async def scenario(self) -> None:
         rng, _ = bench_rng(74)
-        streams = [pack_pair(*(random_image(rng, 50, 80 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
+        streams = [pack_pair(*(random_image(rng, 50, 90 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
         await FrameSeq("frames", streams).start(self.env.frame_seqr)
         handshakes = np.array(self.env.axis_driver.source.handshakes)
         assert self.env.axis_driver.source.stall_cycles == 0

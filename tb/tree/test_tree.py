@@ -37,6 +37,8 @@ async def load(dut: object, tree: CompleteTree, bank: int, other: CompleteTree) 
     dut.load.value = 1
     await FallingEdge(dut.clk)
     dut.load.value = 0
+    # The tree registers `load` first and captures the bank a clock later.
+    await FallingEdge(dut.clk)
     # The captured bank must hold whatever the inputs do afterwards.
     for b in (0, 1):
         getattr(dut, f"nodes_{b}").value = pack(node_words(other), 23)
