@@ -71,7 +71,18 @@ module predstereo_finaliser #(
                   mean_dividend(sum_l_green, upcoming_q[2]) | mean_dividend(sum_l_blue, upcoming_q[3]) |
                   dark_dividend(dark_r, upcoming_q[4]) | mean_dividend(sum_r_red, upcoming_q[5]) |
                   mean_dividend(sum_r_green, upcoming_q[6]) | mean_dividend(sum_r_blue, upcoming_q[7]);
-    no_pixels_q <= (pixels == {PIXEL_WIDTH{1'b0}});
+  end
+
+  // N = 0 in two register steps (N holds for the whole run, and the first
+  // quotient is 21 clocks away): a 24-bit zero test in one clock would be
+  // built as a carry chain.
+  localparam integer GROUPS = (PIXEL_WIDTH + 3) / 4;
+  wire [4*GROUPS-1:0] pixels_padded = {{(4*GROUPS-PIXEL_WIDTH){1'b0}}, pixels};
+  reg  [GROUPS-1:0]   nonzero_q;
+  integer g;
+  always @(posedge clk) begin
+    for (g = 0; g < GROUPS; g = g + 1) nonzero_q[g] <= |pixels_padded[4*g +: 4];
+    no_pixels_q <= ~|nonzero_q;
   end
 
   predstereo_divider #(

@@ -67,10 +67,13 @@ def test_fpga_report_on_a_small_module(tmp_path: Path) -> None:
     from predstereo.perf.fpga import run
 
     result = run(tmp_path, builds={"small": {"DIVISOR_WIDTH": 8, "QUOTIENT_WIDTH": 4}}, seeds=(1,), top="predstereo_divider",
-                 work=tmp_path / "synth")
+                 work=tmp_path / "synth", grades={"small, grade 8": ("small", 8)})
     parsed = json.loads((tmp_path / "fpga.json").read_text())
     assert parsed["fmax_mhz"] == result["fmax_mhz"] and parsed["fmax_mhz"] > 50
     assert parsed["builds"]["small"]["resources"]["FF"] > 10
+    fast = parsed["builds"]["small, grade 8"]
+    assert fast["speed_grade"] == 8 and parsed["builds"]["small"]["speed_grade"] == 6
+    assert fast["resources"] == parsed["builds"]["small"]["resources"], "a speed grade changes timing, not the netlist"
 
 
 def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
