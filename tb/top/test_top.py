@@ -1,5 +1,6 @@
 """predstereo_top in a pyuvm environment: random traffic and reprogramming,
-protocol errors, soft reset mid-frame, and sustained throughput."""
+protocol errors, soft reset mid-frame, sustained throughput, and tree writes
+landing at each clock around the predictor's two sampling edges."""
 
 from __future__ import annotations
 
@@ -7,10 +8,12 @@ import cocotb
 import numpy as np
 import pytest
 import pyuvm
+from cocotb.triggers import FallingEdge
 from predstereo import regmap
 from predstereo.commands.sim import top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
+from predstereo.sim.bench import cycle
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
 from predstereo.stream import Stream, pack_pair
@@ -18,7 +21,7 @@ from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 from tb_support import run
-from top_env import FrameItem, RegItem, TopEnv
+from top_env import CONFIDENCE_PASS_LAG, SELECTION_PASS_LAG, FrameItem, RegItem, TopEnv
 
 KINDS = ("random", "mixed", "dark", "black", "white")
 
@@ -208,6 +211,48 @@ class ThroughputTest(TopTest):
         handshakes = np.array(self.env.axis_driver.source.handshakes)
         assert self.env.axis_driver.source.stall_cycles == 0
         assert np.all(np.diff(handshakes) == 1), "the source never idles, so every clock must take a beat"
+
+
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class PassTimingTest(TopTest):
+    """One tree word changes at each clock of a window around a pass's sampling edge, frame
+    after frame: every result must match the scoreboard, which reads the banks SELECTION_PASS_LAG
+    and CONFIDENCE_PASS_LAG clocks before result_valid, and the window must see both trees (so a
+    lag off by one clock cannot pass)."""
+
+    TOP_LATENCY = 228  # last beat to result_valid (docs/REGISTERS.md)
+    SWEEP = range(-3, 3)
+    ALWAYS_LEFT = (1 << 20) - 1  # root threshold: every B_L goes left; 0 sends any B_L > 0 right
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(75)
+        # Two stumps: below the root every node tests B_L > 0 (right), so the root alone
+        # decides: selection label 0 / 1, confidence 10 / 90.
+        stumps = [(regmap.SEL_NODE + 4 * i, 0) for i in range(31)] + [(regmap.CONF_NODE + 4 * i, 0) for i in range(31)]
+        stumps += [(regmap.SEL_LEAF + 4 * j, int(j >= 16)) for j in range(32)]
+        stumps += [(regmap.CONF_LEAF + 4 * j, 90 if j >= 16 else 10) for j in range(32)]
+        await self.registers(stumps)
+        for root, lag in ((regmap.SEL_NODE, SELECTION_PASS_LAG), (regmap.CONF_NODE, CONFIDENCE_PASS_LAG)):
+            for offset in self.SWEEP:
+                await self.registers([(regmap.SEL_NODE, self.ALWAYS_LEFT), (regmap.CONF_NODE, self.ALWAYS_LEFT)])
+                stream = pack_pair(*(random_image(rng, 40, 30, "random") for _ in range(2)))
+                await FrameSeq("frame", [stream]).start(self.env.frame_seqr)
+                edge = self.env.axis_driver.source.handshakes[-1] + self.TOP_LATENCY - lag
+                # An APB write is logged two falling edges after it starts.
+                while cycle() < edge + offset - 2:
+                    await FallingEdge(cocotb.top.clk)
+                await self.registers([(root, 0)])
+                await self.env.quiet()
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        matched = self.env.scoreboard.outcome.matched
+        count = len(self.SWEEP)
+        assert len(matched) == 2 * count, f"{len(matched)} results for {2 * count} frames"
+        labels = {m.result.label for m in matched[:count]}
+        confidences = {m.result.confidence for m in matched[count:]}
+        assert labels == {0, 1}, f"the selection window saw only labels {labels}"
+        assert confidences == {10, 90}, f"the confidence window saw only confidences {confidences}"
 
 
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
