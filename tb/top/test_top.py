@@ -255,6 +255,37 @@ class PassTimingTest(TopTest):
         assert confidences == {10, 90}, f"the confidence window saw only confidences {confidences}"
 
 
+@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+class LabelFeatureTest(TopTest):
+    """Feature 4 in both banks: it reads 0 in the selection pass and the label in the
+    confidence pass. The selection root tests it (so it must always go left), the confidence
+    root tests it too (label 0: 10, label 1: 90); frames alternate between labels, so a
+    selection pass that saw the previous frame's label would go right and give the wrong one."""
+
+    BRIGHT = 100_000  # B_L threshold between the dark and the random frames
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(76)
+        sel = [(regmap.SEL_NODE + 4 * i, 0) for i in range(31)]
+        sel[0] = (regmap.SEL_NODE, 4 << 20)              # root: feature 4 > 0 goes right
+        sel[1] = (regmap.SEL_NODE + 4, self.BRIGHT)      # left child: B_L > BRIGHT goes right
+        # Leaves 0..7: B_L low, label 0; 8..15: B_L high, label 1; 16..31 (root went
+        # right, which must never happen): 1, so a dark frame would come out as label 1.
+        sel += [(regmap.SEL_LEAF + 4 * j, int(j >= 8)) for j in range(32)]
+        conf = [(regmap.CONF_NODE + 4 * i, 0) for i in range(31)]
+        conf[0] = (regmap.CONF_NODE, 4 << 20)
+        conf += [(regmap.CONF_LEAF + 4 * j, 90 if j >= 16 else 10) for j in range(32)]
+        await self.registers(sel + conf)
+        kinds = ["random", "dark"] * 3
+        streams = [pack_pair(*(random_image(rng, 40, 30, kind) for _ in range(2))) for kind in kinds]
+        await FrameSeq("frames", streams).start(self.env.frame_seqr)
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        results = [(m.result.label, m.result.confidence) for m in self.env.scoreboard.outcome.matched]
+        assert results == [(1, 90), (0, 10)] * 3, f"labels and confidences {results}"
+
+
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top(sim: str) -> None:
     run("predstereo_top", __file__, sim, top_parameters("LUT"))
