@@ -4,9 +4,10 @@
 // Pipeline: input register -> line checks (registered) -> masking, adder
 // and popcount trees (TREE_PIPE levels registered; the default, every sum
 // level, gives one carry chain a clock) -> frame accumulators (count stage,
-// sum stage) -> snapshot -> finaliser. The stream runs at one beat per clock; tready falls only when a
-// finished frame would have to wait for a finaliser still busy with the
-// frame before (a frame shorter than the finaliser's ~173 clocks).
+// sum stage) -> snapshot -> finaliser. The stream runs at one beat per
+// clock; tready falls only when a finished frame would have to wait for a
+// finaliser still busy with the frame before (a frame shorter than the
+// finaliser's run of about 200 clocks).
 `default_nettype none
 
 module predstereo_datapath #(

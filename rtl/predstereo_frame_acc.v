@@ -54,7 +54,6 @@ module predstereo_frame_acc #(
   // Field order of the packed accumulator word, low to high:
   // N, L red, L green, L blue, L dark, R red, R green, R blue, R dark.
   localparam integer TOTAL_WIDTH = 3 * PIXEL_WIDTH + 6 * SUM_WIDTH;
-  localparam integer LINE_BITS   = 3 * COUNT_WIDTH + 6 * LINE_WIDTH;
 
   // ---------------------------------------------------------- count stage
   // The raw count runs over every line of the frame, taken or not. A line
@@ -81,8 +80,22 @@ module predstereo_frame_acc #(
     end
   end
 
-  reg                 taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q, taken_q;
-  reg [LINE_BITS-1:0] taken_line_q;
+  function [SUM_WIDTH-1:0] widen_sum(input [LINE_WIDTH-1:0] value);
+    widen_sum = {{(SUM_WIDTH-LINE_WIDTH){1'b0}}, value};
+  endfunction
+  function [PIXEL_WIDTH-1:0] widen_count(input [COUNT_WIDTH-1:0] value);
+    widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
+  endfunction
+
+  // The line in the accumulators' field layout (its constant-zero upper
+  // bits cost no flops).
+  wire [TOTAL_WIDTH-1:0] line_in = {
+      widen_count(line_r_dark), widen_sum(line_r_blue), widen_sum(line_r_green), widen_sum(line_r_red),
+      widen_count(line_l_dark), widen_sum(line_l_blue), widen_sum(line_l_green), widen_sum(line_l_red),
+      widen_count(line_pixels)};
+
+  reg                   taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q, taken_q;
+  reg [TOTAL_WIDTH-1:0] line_word_q;
   always @(posedge clk) begin
     if (rst) begin
       taken_valid_q <= 1'b0;
@@ -96,31 +109,10 @@ module predstereo_frame_acc #(
     taken_last_q     <= line_last;
     taken_proto_q    <= line_proto_error;
     taken_overflow_q <= too_many;
-    taken_line_q     <= {line_r_dark, line_r_blue, line_r_green, line_r_red,
-                         line_l_dark, line_l_blue, line_l_green, line_l_red, line_pixels};
+    line_word_q      <= line_in;
   end
 
   // ------------------------------------------------------------ sum stage
-  function [SUM_WIDTH-1:0] widen_sum(input [LINE_WIDTH-1:0] value);
-    widen_sum = {{(SUM_WIDTH-LINE_WIDTH){1'b0}}, value};
-  endfunction
-  function [PIXEL_WIDTH-1:0] widen_count(input [COUNT_WIDTH-1:0] value);
-    widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
-  endfunction
-
-  // Unpack the taken line: counts are COUNT_WIDTH wide, sums LINE_WIDTH.
-  localparam integer R_RED = 2 * COUNT_WIDTH + 3 * LINE_WIDTH;
-  wire [TOTAL_WIDTH-1:0] line_word = {
-      widen_count(taken_line_q[R_RED + 3*LINE_WIDTH +: COUNT_WIDTH]),
-      widen_sum(taken_line_q[R_RED + 2*LINE_WIDTH +: LINE_WIDTH]),
-      widen_sum(taken_line_q[R_RED + 1*LINE_WIDTH +: LINE_WIDTH]),
-      widen_sum(taken_line_q[R_RED +: LINE_WIDTH]),
-      widen_count(taken_line_q[COUNT_WIDTH + 3*LINE_WIDTH +: COUNT_WIDTH]),
-      widen_sum(taken_line_q[COUNT_WIDTH + 2*LINE_WIDTH +: LINE_WIDTH]),
-      widen_sum(taken_line_q[COUNT_WIDTH + 1*LINE_WIDTH +: LINE_WIDTH]),
-      widen_sum(taken_line_q[COUNT_WIDTH +: LINE_WIDTH]),
-      widen_count(taken_line_q[0 +: COUNT_WIDTH])};
-
   reg  [TOTAL_WIDTH-1:0] acc_q;
   reg  [TOTAL_WIDTH-1:0] snap_q;
   reg                    proto_q, overflow_q;
@@ -150,7 +142,7 @@ module predstereo_frame_acc #(
                                             2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH;
       localparam integer WIDTH = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
       // Field-wise: no field can carry into the next, N <= 2^PIXEL_WIDTH - 1.
-      assign sum_word[LSB +: WIDTH] = acc_q[LSB +: WIDTH] + line_word[LSB +: WIDTH];
+      assign sum_word[LSB +: WIDTH] = acc_q[LSB +: WIDTH] + line_word_q[LSB +: WIDTH];
     end
   endgenerate
 
@@ -160,7 +152,7 @@ module predstereo_frame_acc #(
       2'b00:   acc_next = acc_q;
       2'b01:   acc_next = sum_word;
       2'b10:   acc_next = {TOTAL_WIDTH{1'b0}};
-      default: acc_next = line_word;
+      default: acc_next = line_word_q;
     endcase
   end
 

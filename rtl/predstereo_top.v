@@ -53,7 +53,6 @@ module predstereo_top #(
   // tready stays low in that clock too, and a result the predictor still
   // gives out then is dropped like every other result in flight.
   reg         block_reset_q;
-  wire        block_reset = block_reset_q;
   always @(posedge clk) block_reset_q <= rst || soft_reset;
 
   // ------------------------------------------------------- input gating
@@ -87,7 +86,7 @@ module predstereo_top #(
       .TREE_PIPE  (TREE_PIPE)
   ) u_datapath (
       .clk              (clk),
-      .rst              (block_reset),
+      .rst              (block_reset_q),
       .s_axis_tdata     (s_axis_tdata),
       .s_axis_tvalid    (dp_tvalid),
       .s_axis_tready    (dp_tready),
@@ -110,7 +109,7 @@ module predstereo_top #(
 
   predstereo_predictor u_predictor (
       .clk        (clk),
-      .rst        (block_reset),
+      .rst        (block_reset_q),
       .start      (feat_valid),
       .features   (features),
       .sel_nodes  (sel_nodes),
@@ -173,7 +172,7 @@ module predstereo_top #(
 
   reg valid_q;
   always @(posedge clk) begin
-    if (block_reset || soft_reset) valid_q <= 1'b0;
+    if (block_reset_q || soft_reset) valid_q <= 1'b0;
     else             valid_q <= pred_valid;
   end
 

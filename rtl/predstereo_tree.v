@@ -3,7 +3,7 @@
 // one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and
 // 2i+2); go left when x[feature] <= threshold. Features 5..7 read as 0.
 //
-// It holds two banks and runs one pass on either. The pass is cut into five
+// It holds two banks and runs one pass on either. The pass is cut into
 // register stages so that no clock carries more than one carry chain or
 // one LUT level after a route (200 MHz on an ECP5):
 //   0     load, bank      registered, in copies (see below)
