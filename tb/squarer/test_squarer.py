@@ -1,5 +1,5 @@
-"""predstereo_squarer, every mode, over all 65536 inputs (every 8th on Icarus,
-which is slower per clock), against the product-table model and a**2."""
+"""predstereo_squarer, every mode, over all 65536 inputs (every 7th and 0xFFFF
+on Icarus, which is slower per clock), against the product-table model and a**2."""
 
 from __future__ import annotations
 
@@ -20,15 +20,11 @@ SPACING = LATENCY + 1  # a new start must wait for the last square
 
 @cocotb.test(timeout_time=100, timeout_unit="sec")
 async def every_input(dut: object) -> None:
-    operands = np.arange(1 << 16)
+    assert np.array_equal(lut_square(np.arange(1 << 16)), np.arange(1 << 16, dtype=np.int64) ** 2), \
+        "the three-lookup model itself is wrong"
+    # A stride coprime with 256 still meets every value of each byte; the top input is added.
+    operands = np.union1d(np.arange(0, 1 << 16, bench_params()["STRIDE"]), [0xFFFF])
     expected = lut_square(operands)
-    assert np.array_equal(expected, operands.astype(np.int64) ** 2), "the three-lookup model itself is wrong"
-    stride = bench_params()["STRIDE"]
-    expected = expected[::stride]
-    operands = operands[::stride]
-    # Every bit pattern of the top and bottom bytes still shows up at stride 8 (0xFFFF included by the tail).
-    operands = np.concatenate([operands, [0xFFFF]])
-    expected = np.concatenate([expected, [0xFFFF**2]])
     dut.start.value = 0
     dut.operand.value = 0
     await start_clock_and_reset(dut)
@@ -57,5 +53,5 @@ async def every_input(dut: object) -> None:
 @pytest.mark.parametrize("sim", SIMULATORS)
 @pytest.mark.parametrize("mode", ["LUT", "MUL", "SERIAL"])
 def test_squarer(sim: str, mode: str) -> None:
-    stride = 1 if sim == "verilator" else 8
+    stride = 1 if sim == "verilator" else 7
     run("predstereo_squarer", __file__, sim, with_product_table({"MODE": mode, "STRIDE": stride}, mode))

@@ -46,6 +46,8 @@ from pyuvm import (
 # valid at s + 18, and one more register in the top).
 SELECTION_PASS_LAG = 17
 CONFIDENCE_PASS_LAG = 9
+# About the finaliser's run in clocks: shorter frames can make the stream wait (coverage bins only).
+FINALISER_BEATS = 200
 
 
 class FrameItem(uvm_sequence_item):
@@ -209,7 +211,8 @@ class Coverage(uvm_subscriber):
         self.labels[matched.result.label] += 1
         self.kinds[matched.error_kind] += 1
         beats = len(matched.frame.item.stream)
-        self.sizes["1 beat" if beats == 1 else "< 174 beats" if beats < 174 else ">= 174 beats"] += 1
+        short = FINALISER_BEATS
+        self.sizes["1 beat" if beats == 1 else f"< {short} beats" if beats < short else f">= {short} beats"] += 1
 
     def report_phase(self) -> None:
         self.logger.info(f"coverage: {len(self.sel_leaves)} selection leaves, {len(self.conf_leaves)} confidence leaves, "
