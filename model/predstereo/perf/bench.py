@@ -107,10 +107,7 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
 
 
 def plot(rows: dict, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from ..figures import plt, save_figure  # matplotlib only when plotting
 
     names = list(rows)
     fig, ax = plt.subplots(figsize=(8, 4))
@@ -122,9 +119,7 @@ def plot(rows: dict, path: Path) -> None:
             ax.scatter([n], [paper], color="tab:red", zorder=3, label=f"paper {n}: {paper} ms")
     ax.set_yscale("log")
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 if __name__ == "__main__":

@@ -5,14 +5,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 from sklearn.tree import plot_tree
 
 from ..constants import FEATURE_NAMES
+from ..figures import plt, save_figure
 from .evaluate import DISTANCES_M, SCHEMES, evaluate, feature_use
 from .fit import fit_trees
 from .table import ALL_FEATURES, Table, load_table
@@ -43,9 +40,7 @@ def bar_chart(data: dict[str, dict[str, float]], groups: list[str], title: str, 
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.legend(ncol=len(methods), fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12))
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def safety_figure(buffer: dict[str, dict[str, float]], path: Path) -> None:
@@ -57,9 +52,7 @@ def safety_figure(buffer: dict[str, dict[str, float]], path: Path) -> None:
     ax.set_title("Safety buffer at 70 km/h, KITTI camera (b = 0.54 m, f = 721 px)")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def feature_figure(table: Table, path: Path) -> None:
@@ -70,9 +63,7 @@ def feature_figure(table: Table, path: Path) -> None:
     ax.set_xticks(range(1, len(ALL_FEATURES) + 1), ALL_FEATURES, rotation=30, ha="right")
     ax.set_ylabel("times tested on a sample's path")
     ax.set_title("Feature use on decision paths, depth-5 tree on all features (paper Fig. 1)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def tree_figure(table: Table, path: Path) -> None:
@@ -81,9 +72,7 @@ def tree_figure(table: Table, path: Path) -> None:
     plot_tree(fitted.selection, feature_names=list(FEATURE_NAMES), class_names=["CNN", "SGM"], filled=True, fontsize=7, ax=ax,
               impurity=False, proportion=True)
     ax.set_title("The shipped selection tree (rtl/init/sel_*.mem)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, path, dpi=100)
 
 
 def write_reports(table_path: Path, out: Path) -> dict:
