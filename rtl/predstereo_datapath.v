@@ -55,24 +55,36 @@ module predstereo_datapath #(
   reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
   reg           frame_open_q;
 
-  wire finaliser_free;
+  wire finaliser_free, finaliser_free_next;
   wire handover;
   // Two finished frames can be held (pipeline or accumulators, and the
-  // snapshot); a third waits at the input.
-  assign s_axis_tready = (pending_q == 2'd0) || (pending_q == 2'd1 && finaliser_free);
-  wire   beat_in       = s_axis_tvalid && s_axis_tready;
-  wire   last_in       = beat_in && s_axis_tlast;
+  // snapshot); a third waits at the input: tready is
+  // (pending_q == 0) || (pending_q == 1 && finaliser_free). Both are
+  // registers, so tready is computed a clock ahead from their next values
+  // and is a register itself, the same signal clock for clock, with no
+  // logic between it and the upstream handshake.
+  // The late handshake only chooses between two precomputed answers.
+  reg        tready_q;
+  wire       beat_in      = s_axis_tvalid && tready_q;
+  wire       last_in      = beat_in && s_axis_tlast;
+  wire [1:0] pending_kept = pending_q - {1'b0, handover};   // pending_next without a new tlast
+  wire [1:0] pending_next = pending_kept + {1'b0, last_in};
+  wire       ready_if_none = (pending_kept == 2'd0) || (pending_kept == 2'd1 && finaliser_free_next);
+  wire       ready_if_last = (pending_kept == 2'd3) || (pending_kept == 2'd0 && finaliser_free_next);
+  assign s_axis_tready = tready_q;
 
   always @(posedge clk) begin
     if (rst) begin
       beat_valid_q <= 1'b0;
       beat_last_q  <= 1'b0;
       pending_q    <= 2'd0;
+      tready_q     <= 1'b1;
       frame_open_q <= 1'b0;
     end else begin
       beat_valid_q <= beat_in;
       beat_last_q  <= s_axis_tlast;
-      pending_q    <= pending_q + {1'b0, last_in} - {1'b0, handover};
+      pending_q    <= pending_next;
+      tready_q     <= last_in ? ready_if_last : ready_if_none;
       if (beat_in) frame_open_q <= !s_axis_tlast;
     end
   end
@@ -171,35 +183,36 @@ module predstereo_datapath #(
       .LINE_WIDTH (SUM_WIDTH),
       .COUNT_WIDTH(COUNT_WIDTH)
   ) u_acc (
-      .clk             (clk),
-      .rst             (rst),
-      .line_valid      (tree_valid),
-      .line_last       (tree_last),
-      .line_proto_error(tree_proto_error),
-      .line_pixels     ({1'b0, tree_pixels}),
-      .line_l_red      (l_red),
-      .line_l_green    (l_green),
-      .line_l_blue     (l_blue),
-      .line_l_dark     (l_dark),
-      .line_r_red      (r_red),
-      .line_r_green    (r_green),
-      .line_r_blue     (r_blue),
-      .line_r_dark     (r_dark),
-      .finaliser_busy  (finaliser_busy),
-      .finaliser_free  (finaliser_free),
-      .handover        (handover),
-      .finaliser_start (finaliser_start),
-      .snap_pixels     (snap_pixels),
-      .snap_l_red      (snap_l_red),
-      .snap_l_green    (snap_l_green),
-      .snap_l_blue     (snap_l_blue),
-      .snap_l_dark     (snap_l_dark),
-      .snap_r_red      (snap_r_red),
-      .snap_r_green    (snap_r_green),
-      .snap_r_blue     (snap_r_blue),
-      .snap_r_dark     (snap_r_dark),
-      .snap_proto_error(snap_proto_error),
-      .snap_overflow   (snap_overflow)
+      .clk                (clk),
+      .rst                (rst),
+      .line_valid         (tree_valid),
+      .line_last          (tree_last),
+      .line_proto_error   (tree_proto_error),
+      .line_pixels        ({1'b0, tree_pixels}),
+      .line_l_red         (l_red),
+      .line_l_green       (l_green),
+      .line_l_blue        (l_blue),
+      .line_l_dark        (l_dark),
+      .line_r_red         (r_red),
+      .line_r_green       (r_green),
+      .line_r_blue        (r_blue),
+      .line_r_dark        (r_dark),
+      .finaliser_busy     (finaliser_busy),
+      .finaliser_free     (finaliser_free),
+      .finaliser_free_next(finaliser_free_next),
+      .handover           (handover),
+      .finaliser_start    (finaliser_start),
+      .snap_pixels        (snap_pixels),
+      .snap_l_red         (snap_l_red),
+      .snap_l_green       (snap_l_green),
+      .snap_l_blue        (snap_l_blue),
+      .snap_l_dark        (snap_l_dark),
+      .snap_r_red         (snap_r_red),
+      .snap_r_green       (snap_r_green),
+      .snap_r_blue        (snap_r_blue),
+      .snap_r_dark        (snap_r_dark),
+      .snap_proto_error   (snap_proto_error),
+      .snap_overflow      (snap_overflow)
   );
 
   // ------------------------------------------------------------ finaliser

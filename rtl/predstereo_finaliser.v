@@ -38,7 +38,8 @@ module predstereo_finaliser #(
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
-  reg        first_q;      // launch the first division (its dividend is ready only now)
+  reg        arm_q;        // the first division's dividend is being prepared
+  reg        first_q;      // launch the first division (the divider has sampled its dividend)
   reg  [2:0] step_q;       // division in flight: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
   reg        no_pixels_q;
@@ -53,7 +54,8 @@ module predstereo_finaliser #(
 
   // The next division's dividend is built a division ahead, in a register,
   // so that a launch costs no logic: division 0 while idle, k + 1 while k
-  // runs. upcoming_q is that division, one-hot, so the choice is an AND-OR
+  // runs (the divider samples it in the clock before its start). upcoming_q
+  // is that division, one-hot, so the choice is an AND-OR
   // of eight sources (two LUT levels) instead of an increment and a mux.
   reg [7:0] upcoming_q;
   localparam integer PAD_MEAN = DIVIDEND_WIDTH - (PIXEL_WIDTH + 8) - 8;
@@ -136,13 +138,15 @@ module predstereo_finaliser #(
   always @(posedge clk) begin
     if (rst) begin
       running_q  <= 1'b0;
+      arm_q      <= 1'b0;
       first_q    <= 1'b0;
       step_q     <= 3'd0;
       done_q     <= 1'b0;
       upcoming_q <= 8'd1;
     end else begin
       done_q     <= 1'b0;
-      first_q    <= start && !running_q;
+      arm_q      <= start && !running_q;
+      first_q    <= arm_q;
       if (start && !running_q) begin
         running_q  <= 1'b1;
         step_q     <= 3'd0;

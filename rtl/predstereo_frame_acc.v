@@ -1,15 +1,15 @@
 // Frame accumulators with a snapshot buffer (the "double buffer" of SPEC
-// section 6), in two register stages so that each clock holds one carry
-// chain:
+// section 6), in three register stages so that each clock holds at most
+// one carry chain or one wide fan-out:
 //   count stage   the frame's raw running pixel count decides, line by
 //                 line, whether the line is taken (N stays <= 2^PIXEL_WIDTH-1)
-//   sum stage     taken lines add into the accumulators; a frame's last
-//                 line leaves its totals there (frame_ready) and the
-//                 following clock moves them to the snapshot the finaliser
-//                 reads, while the accumulators already take the next frame
-// If the finaliser is still busy with the frame before, the finished totals
-// wait in the accumulators; the stream is held off upstream, so no line
-// arrives meanwhile.
+//   gate stage    a line not taken becomes an all-zero addend
+//   sum stage     running totals over all frames; a frame's last line
+//                 leaves its end there (frame_ready), and the handover
+//                 moves end minus start into the snapshot the finaliser
+//                 reads, while the totals already take the next frame
+// If the finaliser is still busy with the frame before, the finished frame
+// waits; the stream is held off upstream, so no line arrives meanwhile.
 `default_nettype none
 
 module predstereo_frame_acc #(
@@ -35,6 +35,7 @@ module predstereo_frame_acc #(
     // Hand-over to the finaliser.
     input  wire                      finaliser_busy,
     output wire                      finaliser_free,
+    output wire                      finaliser_free_next,  // finaliser_free of the next clock
     output wire                      handover,
     output wire                      finaliser_start,
     output wire [PIXEL_WIDTH-1:0]    snap_pixels,
@@ -94,6 +95,17 @@ module predstereo_frame_acc #(
       widen_count(line_l_dark), widen_sum(line_l_blue), widen_sum(line_l_green), widen_sum(line_l_red),
       widen_count(line_pixels)};
 
+  // Fields of the packed word, low to high (see TOTAL_WIDTH).
+  localparam integer FIELDS = 9;
+  function integer field_lsb(input integer f);
+    field_lsb = (f == 0) ? 0 :
+                (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
+                           2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH;
+  endfunction
+  function integer field_width(input integer f);
+    field_width = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
+  endfunction
+
   reg                   taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q, taken_q;
   reg [TOTAL_WIDTH-1:0] line_word_q;
   always @(posedge clk) begin
@@ -112,77 +124,99 @@ module predstereo_frame_acc #(
     line_word_q      <= line_in;
   end
 
+  // ----------------------------------------------------------- gate stage
+  // taken_q ends the count stage's carry chain; only here, a clock later,
+  // does it fan out to the 264 addend bits.
+  reg [TOTAL_WIDTH-1:0] addend_q;
+  reg                   gate_valid_q, gate_last_q, gate_proto_q, gate_overflow_q;
+  always @(posedge clk) begin
+    if (rst) gate_valid_q <= 1'b0;
+    else     gate_valid_q <= taken_valid_q;
+  end
+  always @(posedge clk) begin
+    gate_last_q     <= taken_last_q;
+    gate_proto_q    <= taken_proto_q;
+    gate_overflow_q <= taken_overflow_q;
+  end
+
   // ------------------------------------------------------------ sum stage
+  // The accumulators never clear and never hold: each clock adds the
+  // addend (0 when no line is taken, and none arrives while a finished
+  // frame waits), so each field's flops sit right behind their own carry
+  // chain with no multiplexer between. A frame's totals are the difference
+  // of the running totals at its end and at the end of the frame before
+  // (base_q), taken at the handover. Fields wrap modulo their width, which
+  // leaves the difference exact: a frame's N stays <= 2^PIXEL_WIDTH - 1
+  // and its channel sums <= 255 N < 2^(PIXEL_WIDTH+8).
   reg  [TOTAL_WIDTH-1:0] acc_q;
+  reg  [TOTAL_WIDTH-1:0] base_q;
   reg  [TOTAL_WIDTH-1:0] snap_q;
   reg                    proto_q, overflow_q;
   reg                    snap_proto_q, snap_overflow_q;
-  reg                    ready_q;   // acc_q holds a finished frame not yet handed over
+  reg                    ready_q;   // acc_q ends a finished frame not yet handed over
   reg                    start_q;
 
   // free_q is the finaliser's state a clock late, and never optimistic: a
   // handover makes it 0 at once, and it turns 1 the clock after the
-  // finaliser drops busy. It is a register because it gates all 264
-  // accumulator bits; the late clock only delays a frame that waits.
-  reg free_q;
-  assign finaliser_free = free_q;
-  assign handover       = ready_q && free_q;
+  // finaliser drops busy. The late clock only delays a frame that waits.
+  // handover (ready_q && free_q) enables the 528 base and snapshot flops:
+  // it is a register of its own, computed from their next values.
+  reg  free_q, handover_q;
+  wire free_next  = !finaliser_busy && !start_q && !handover_q;
+  // A waiting frame keeps its flags (no line arrives then).
+  wire hold       = ready_q && !free_q;
+  wire ready_next = hold ? 1'b1 : (gate_valid_q && gate_last_q);
+  assign finaliser_free      = free_q;
+  assign finaliser_free_next = free_next;
+  assign handover            = handover_q;
 
-  // The adders see registers only; what to keep is chosen after them, so
-  // taken_q and ready_q (each gating all 264 accumulator bits) drive a
-  // multiplexer rather than sit in front of a carry chain. A finished
-  // frame is the base of nothing: the next frame's first line (at the
-  // earliest in the handover clock) starts from zero.
-  wire [TOTAL_WIDTH-1:0] sum_word;
   genvar f;
   generate
-    for (f = 0; f < 9; f = f + 1) begin : g_field
-      localparam integer LSB   = (f == 0) ? 0 :
-                                 (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
-                                            2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH;
-      localparam integer WIDTH = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
-      // Field-wise: no field can carry into the next, N <= 2^PIXEL_WIDTH - 1.
-      assign sum_word[LSB +: WIDTH] = acc_q[LSB +: WIDTH] + line_word_q[LSB +: WIDTH];
+    for (f = 0; f < FIELDS; f = f + 1) begin : g_field
+      localparam integer LSB   = field_lsb(f);
+      localparam integer WIDTH = field_width(f);
+      always @(posedge clk) begin
+        addend_q[LSB +: WIDTH] <= taken_q ? line_word_q[LSB +: WIDTH] : {WIDTH{1'b0}};
+      end
+      // Field-wise: no field carries into the next.
+      always @(posedge clk) begin
+        if (rst) acc_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+        else     acc_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] + addend_q[LSB +: WIDTH];
+      end
+      // The handover clock still sees the finished frame's end: the next
+      // frame's first line arrives in that clock at the earliest.
+      always @(posedge clk) begin
+        if (rst)             base_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+        else if (handover_q) base_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH];
+      end
+      always @(posedge clk) begin
+        if (handover_q) snap_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] - base_q[LSB +: WIDTH];
+      end
     end
   endgenerate
 
-  reg [TOTAL_WIDTH-1:0] acc_next;
-  always @(*) begin
-    case ({ready_q, taken_q})
-      2'b00:   acc_next = acc_q;
-      2'b01:   acc_next = sum_word;
-      2'b10:   acc_next = {TOTAL_WIDTH{1'b0}};
-      default: acc_next = line_word_q;
-    endcase
-  end
-
-  // A waiting frame holds (no line arrives then); otherwise every clock
-  // takes the next state.
-  wire hold = ready_q && !finaliser_free;
-
   always @(posedge clk) begin
     if (rst) begin
-      acc_q      <= {TOTAL_WIDTH{1'b0}};
       proto_q    <= 1'b0;
       overflow_q <= 1'b0;
       ready_q    <= 1'b0;
       start_q    <= 1'b0;
       free_q     <= 1'b1;  // the finaliser is idle after reset
+      handover_q <= 1'b0;
     end else begin
-      start_q <= handover;
-      free_q  <= !finaliser_busy && !start_q && !handover;
+      start_q    <= handover_q;
+      free_q     <= free_next;
+      ready_q    <= ready_next;
+      handover_q <= ready_next && free_next;
       if (!hold) begin
-        acc_q      <= acc_next;
-        proto_q    <= (proto_q && !ready_q) || (taken_valid_q && taken_proto_q);
-        overflow_q <= (overflow_q && !ready_q) || (taken_valid_q && taken_overflow_q);
-        ready_q    <= taken_valid_q && taken_last_q;
+        proto_q    <= (proto_q && !ready_q) || (gate_valid_q && gate_proto_q);
+        overflow_q <= (overflow_q && !ready_q) || (gate_valid_q && gate_overflow_q);
       end
     end
   end
 
   always @(posedge clk) begin
-    if (handover) begin
-      snap_q          <= acc_q;
+    if (handover_q) begin
       snap_proto_q    <= proto_q;
       snap_overflow_q <= overflow_q;
     end

@@ -17,6 +17,13 @@ module predstereo_line_stats #(
 );
 
   localparam integer CHANNEL_BITS = PIXELS_PER_LINE * 8;
+  // The popcount tree keeps the byte trees' latency but takes its first
+  // register at the dark bits rather than after its first level: the dark
+  // test is two LUT levels deep, and a 1-bit first level is cheap to merge
+  // into the second, while registering the bytes instead would cost 504
+  // flops per image.
+  localparam [15:0] POPCOUNT_PIPE = (TREE_PIPE[1] && !TREE_PIPE[0]) ? ((TREE_PIPE & ~16'h0002) | 16'h0001)
+                                                                   : TREE_PIPE;
 
   // Invalid slots hold whatever the ISP left there: zero them before summing.
   wire [CHANNEL_BITS-1:0]      byte_mask;
@@ -79,7 +86,7 @@ module predstereo_line_stats #(
   predstereo_adder_tree #(
       .N_INPUTS (PIXELS_PER_LINE),
       .IN_WIDTH (1),
-      .PIPE_MASK(TREE_PIPE)
+      .PIPE_MASK(POPCOUNT_PIPE)
   ) u_popcount (
       .clk     (clk),
       .operands(dark),

@@ -4,7 +4,7 @@
 // the label as feature 4, and gives the confidence. Sharing the tree is the
 // paper's choice: it costs the wait for pass 1 and saves 31 comparators.
 //
-// Timing, with `start` high in clock s (features must hold until s + 10):
+// Timing, with `start` high in clock s (features must hold until s + 9):
 //   s + 1   selection bank captured (tree load)
 //   s + 9   label out; confidence bank and CONF_MIN captured
 //   s + 17  confidence out
@@ -18,7 +18,7 @@
 module predstereo_predictor (
     input  wire          clk,
     input  wire          rst,
-    input  wire          start,        // features valid; they hold at least 11 clocks
+    input  wire          start,        // features valid; they hold at least 10 clocks
     input  wire [79:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
     input  wire [712:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
     input  wire [31:0]   sel_leaves,   // 32 labels
@@ -49,9 +49,9 @@ module predstereo_predictor (
   reg [7:0] confidence_q;
   reg       low_conf_q;
   reg [7:0] conf_min_q;
-  // Feature 4: the label in pass 2 only. Each pass reads its features one
-  // clock after its load, when this register holds the label for pass 2
-  // and 0 for pass 1.
+  // Feature 4: the label in pass 2 only. Each pass reads the label two
+  // clocks after its load (its other features a clock earlier), when this
+  // register holds the label for pass 2 and 0 for pass 1.
   reg       feature4_q;
 
   wire [255:0] sel_leaves_wide;

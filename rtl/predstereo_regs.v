@@ -37,8 +37,10 @@ module predstereo_regs #(
     input  wire          busy,
     // Configuration
     output wire          enable,
+    output wire          enable_next,      // enable of the next clock
     output wire          irq,
     output wire          soft_reset,
+    output wire          soft_reset_next,  // soft_reset of the next clock
     output wire [7:0]    conf_min,
     output wire [712:0]  sel_nodes,
     output wire [31:0]   sel_leaves,
@@ -102,6 +104,10 @@ module predstereo_regs #(
   wire clear_proto  = status_write && pwdata[2];
   wire clear_ovf    = status_write && pwdata[3];
   wire local_reset  = rst || soft_reset_q;
+  // CTRL's next state, for the top's registered stream gating.
+  wire ctrl_write = write && in_regs && (word == 10'd2);
+  assign soft_reset_next = !rst && ctrl_write && pwdata[2];
+  assign enable_next     = rst ? 1'b1 : ctrl_write ? pwdata[0] : enable_q;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -110,11 +116,9 @@ module predstereo_regs #(
       soft_reset_q <= 1'b0;
       conf_min_q   <= 8'd50;
     end else begin
-      soft_reset_q <= write && in_regs && (word == 10'd2) && pwdata[2];
-      if (write && in_regs && word == 10'd2) begin
-        enable_q     <= pwdata[0];
-        irq_enable_q <= pwdata[1];
-      end
+      soft_reset_q <= soft_reset_next;
+      enable_q     <= enable_next;
+      if (ctrl_write) irq_enable_q <= pwdata[1];
       if (write && in_regs && word == 10'd4) conf_min_q <= pwdata[7:0];
     end
   end

@@ -42,7 +42,12 @@ module predstereo_top #(
     output wire          irq
 );
 
-  wire        enable, soft_reset;
+  wire        soft_reset;
+  // The stream gating uses CTRL.enable's next state (enable_next); the
+  // register itself serves the regs testbench and a reader of the netlist.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire        enable;
+  /* verilator lint_on UNUSEDSIGNAL */
   wire [7:0]  conf_min;
   wire [712:0] sel_nodes, conf_nodes;
   wire [31:0]  sel_leaves;
@@ -56,22 +61,34 @@ module predstereo_top #(
   always @(posedge clk) block_reset_q <= rst || soft_reset;
 
   // ------------------------------------------------------- input gating
+  // Beats pass to the datapath while enabled and neither resetting nor
+  // discarding (pass), and are taken and dropped while discarding (drop).
+  // Both conditions are registers, computed a clock ahead from the next
+  // state of their inputs, so that only one LUT lies between them and
+  // tready: the datapath's tready is registered as well.
   reg  in_frame_q;   // a frame has begun and its tlast is not yet in
   reg  discard_q;    // dropping the rest of a frame cut by a soft reset
+  reg  pass_q, drop_q;
   wire dp_tready;
-  wire dp_tvalid = s_axis_tvalid && enable && !discard_q && !soft_reset && !block_reset_q;
-  assign s_axis_tready = !soft_reset && !block_reset_q && (discard_q || (enable && dp_tready));
+  wire dp_tvalid = s_axis_tvalid && pass_q;
+  assign s_axis_tready = drop_q || (pass_q && dp_tready);
   wire handshake = s_axis_tvalid && s_axis_tready;
+
+  wire enable_next, soft_reset_next;
+  wire resetting_next = rst || soft_reset || soft_reset_next;  // block_reset_q or soft_reset next clock
+  wire discard_next   = rst        ? 1'b0 :
+                        soft_reset ? in_frame_q :
+                        (handshake && s_axis_tlast) ? 1'b0 : discard_q;
 
   always @(posedge clk) begin
     if (rst) begin
       in_frame_q <= 1'b0;
-      discard_q  <= 1'b0;
-    end else begin
-      if (handshake) in_frame_q <= !s_axis_tlast;
-      if (soft_reset) discard_q <= in_frame_q;
-      else if (handshake && s_axis_tlast) discard_q <= 1'b0;
+    end else if (handshake) begin
+      in_frame_q <= !s_axis_tlast;
     end
+    discard_q <= discard_next;
+    pass_q    <= enable_next && !discard_next && !resetting_next;
+    drop_q    <= discard_next && !resetting_next;
   end
 
   // ------------------------------------------------------------ features
@@ -161,8 +178,10 @@ module predstereo_top #(
       .result_features   (features),
       .busy              (dp_busy || pred_busy || discard_q),
       .enable            (enable),
+      .enable_next       (enable_next),
       .irq               (irq),
       .soft_reset        (soft_reset),
+      .soft_reset_next   (soft_reset_next),
       .conf_min          (conf_min),
       .sel_nodes         (sel_nodes),
       .sel_leaves        (sel_leaves),

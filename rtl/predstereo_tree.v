@@ -11,10 +11,13 @@
 //   2     operand select  each node's feature value (features, label, 0)
 //   3     compare         31 x (operand > threshold)
 //   4..8  multiplexers    one tree depth a clock, from the leaves up
-// The captured bank holds until the next load, so features presented in
-// clock c (one vector a clock if wanted) come out in clock c + 7; a pass
-// started by `load` in clock c captures the bank at the end of c + 1,
-// reads its features in c + 2 and has its result in c + 9.
+// The captured bank holds until the next load. Features are registered in
+// copies before stage 2 (one copy could not reach all 31 operand
+// selectors within a clock), the label is not: a feature vector presented
+// in clock c (one a clock if wanted) comes out in clock c + 8, together
+// with the label presented in c + 1. A pass started by `load` in clock c
+// captures the bank at the end of c + 1, reads its features in c + 1 and
+// its label in c + 2, and has its result in c + 9.
 `default_nettype none
 
 module predstereo_tree #(
@@ -73,6 +76,15 @@ module predstereo_tree #(
   end
 
   // --------------------------------- stages 2 and 3: operands, comparators
+  localparam integer FEATURE_COPIES = 4;  // one per 8 nodes
+  reg [FEATURE_COPIES*4*FEATURE_WIDTH-1:0] features_q;
+  genvar k;
+  generate
+    for (k = 0; k < FEATURE_COPIES; k = k + 1) begin : g_features
+      (* keep *) always @(posedge clk) features_q[k*4*FEATURE_WIDTH +: 4*FEATURE_WIDTH] <= features;
+    end
+  endgenerate
+
   reg [30:0] go_right_q;
 
   genvar i;
@@ -90,15 +102,16 @@ module predstereo_tree #(
 
       wire [4:0]               select    = selects_q[i*5 +: 5];
       wire [FEATURE_WIDTH-1:0] threshold = thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH];
+      wire [4*FEATURE_WIDTH-1:0] node_features = features_q[(i/8)*4*FEATURE_WIDTH +: 4*FEATURE_WIDTH];
       reg  [FEATURE_WIDTH-1:0] operand_q;
       // operand > threshold is the borrow of threshold - operand: taking it
       // straight from the carry chain's last sum bit spares a LUT level.
       wire [FEATURE_WIDTH:0]   difference = {1'b0, threshold} - {1'b0, operand_q};
       always @(posedge clk) begin
-        operand_q <= ({FEATURE_WIDTH{select[0]}} & features[0*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[1]}} & features[1*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[2]}} & features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[3]}} & features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+        operand_q <= ({FEATURE_WIDTH{select[0]}} & node_features[0*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[1]}} & node_features[1*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[2]}} & node_features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                     ({FEATURE_WIDTH{select[3]}} & node_features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
                      {{(FEATURE_WIDTH-1){1'b0}}, select[4] & label};
         go_right_q[i] <= difference[FEATURE_WIDTH];
       end

@@ -42,20 +42,19 @@ module predstereo_weight (
     if (rst) begin
       weight_q  <= {WEIGHT_BITS{1'b0}};
       addend_q  <= 40'd0;
-      sum_q     <= 40'd0;
       pending_q <= {DONE_DELAY{1'b0}};
     end else begin
       pending_q <= {pending_q[DONE_DELAY-2:0], load};
       addend_q  <= weight_q[0] ? shifted_q : 40'd0;
-      if (load) begin
-        weight_q <= weight;
-        if (restart) sum_q <= 40'd0;
-        else         sum_q <= sum_q + addend_q;
-      end else begin
-        weight_q <= weight_q >> 1;
-        sum_q    <= sum_q + addend_q;
-      end
+      weight_q  <= load ? weight : (weight_q >> 1);
     end
+  end
+
+  // Clearing is the flops' synchronous reset, so nothing sits between the
+  // 40-bit carry chain and sum_q.
+  always @(posedge clk) begin
+    if (rst || (load && restart)) sum_q <= 40'd0;
+    else                          sum_q <= sum_q + addend_q;
   end
 
   always @(posedge clk) begin

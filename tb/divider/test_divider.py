@@ -39,21 +39,32 @@ async def quotients_match(dut: object) -> None:
     rng, _ = bench_rng(41)
     dut.start.value = 0
     await start_clock_and_reset(dut)
-    for dividend, divisor in operand_pairs(rng, divisor_width, quotient_width):
-        dut.dividend.value = dividend
-        dut.divisor.value = divisor
+    pairs = operand_pairs(rng, divisor_width, quotient_width)
+    # Operands hold from the clock before `start` through the start clock.
+    # Every other division starts in the clock its predecessor is done, as
+    # the finaliser starts them, with its operands set in the clock before.
+    dut.dividend.value, dut.divisor.value = pairs[0]
+    await FallingEdge(dut.clk)
+    for index, (dividend, divisor) in enumerate(pairs):
         dut.start.value = 1
         started = cycle() + 1
         await FallingEdge(dut.clk)
         dut.start.value = 0
-        dut.dividend.value = 0  # the divider must have latched its operands
+        dut.dividend.value = 0  # the divider must have sampled its operands
         dut.divisor.value = 0
-        while not int(dut.done.value):
+        back_to_back = index % 2 == 0 and index + 1 < len(pairs)
+        while cycle() < started + quotient_width - 1:
+            assert not int(dut.done.value), f"done after {cycle() - started} clocks"
             await FallingEdge(dut.clk)
-            assert cycle() - started <= quotient_width, "no done after QUOTIENT_WIDTH clocks"
-        assert cycle() - started == quotient_width, f"done after {cycle() - started} clocks"
+        if index + 1 < len(pairs):
+            dut.dividend.value, dut.divisor.value = pairs[index + 1]
+        await FallingEdge(dut.clk)
+        assert int(dut.done.value), f"no done after {quotient_width} clocks"
         got = int(dut.quotient.value)
         assert got == dividend // divisor, f"{dividend} / {divisor}: {got} != {dividend // divisor}"
+        if not back_to_back:
+            await FallingEdge(dut.clk)
+            assert not int(dut.done.value), "done lasts one clock"
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)

@@ -20,8 +20,10 @@ from predstereo.treefiles import node_words
 from tb_support import run
 
 TREES_PER_KIND = 12
-# Features presented in clock c come out in clock c + OPERAND_TO_LEAF (stages 2..8).
-OPERAND_TO_LEAF = 7
+# Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their
+# register copies, then stages 2..8); the label, read in stage 2, a clock later.
+FEATURES_TO_LEAF = 8
+LABEL_TO_LEAF = 7
 
 
 def pack(values: list[int], width: int) -> int:
@@ -50,11 +52,13 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
     other = arbitrary_tree(rng, 255)
     await load(dut, tree, int(rng.integers(0, 2)), other)
     index, value = [], []
-    for clock in range(len(x) + OPERAND_TO_LEAF):
+    label_lead = FEATURES_TO_LEAF - LABEL_TO_LEAF
+    for clock in range(len(x) + FEATURES_TO_LEAF):
         if clock < len(x):
             dut.features.value = pack(list(x[clock, :4]), 20)
-            dut.label.value = int(x[clock, 4])
-        if clock >= OPERAND_TO_LEAF:
+        if 0 <= clock - label_lead < len(x):
+            dut.label.value = int(x[clock - label_lead, 4])
+        if clock >= FEATURES_TO_LEAF:
             index.append(int(dut.leaf_index.value))
             value.append(int(dut.leaf_value.value))
         await FallingEdge(dut.clk)
