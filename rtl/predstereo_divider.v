@@ -1,9 +1,17 @@
-// Non-restoring divider, one quotient bit per clock.
+// Restoring divider with a shifting divisor, one quotient bit per clock.
 // It divides a (DIVISOR_WIDTH + QUOTIENT_WIDTH)-bit dividend whose upper
 // DIVISOR_WIDTH bits are below the divisor, so the quotient fits
 // QUOTIENT_WIDTH bits and only QUOTIENT_WIDTH steps are needed. The
 // feature divisions of SPEC section 3 all meet that precondition, which
 // saves the steps a general divider would spend on known-zero bits.
+//
+// Timing: `start` in clock s samples the operands (they may change from
+// s + 1 on); `last_step_next` is high in s + QUOTIENT_WIDTH, the division's
+// last step is s + QUOTIENT_WIDTH + 1, and `done`, with the quotient,
+// comes in s + QUOTIENT_WIDTH + 2. The next `start` may come in that last
+// step, so divisions run back to back, QUOTIENT_WIDTH + 1 clocks apart.
+// `start` steers about 180 flops: drive it from a register
+// (last_step_next tells a clock ahead when the last step comes).
 `default_nettype none
 
 module predstereo_divider #(
@@ -12,88 +20,84 @@ module predstereo_divider #(
 ) (
     input  wire                                    clk,
     input  wire                                    rst,
-    input  wire                                    start,
+    input  wire                                    start,     // idle or in the last step only
     input  wire [DIVISOR_WIDTH+QUOTIENT_WIDTH-1:0] dividend,
     input  wire [DIVISOR_WIDTH-1:0]                divisor,
+    output wire                                    last_step_next,  // the next clock is a division's last step
     output wire                                    done,
     output wire [QUOTIENT_WIDTH-1:0]               quotient   // valid in the clock done is high
 );
 
-  localparam integer STEP_WIDTH = $clog2(QUOTIENT_WIDTH + 1);
-  localparam integer REM_WIDTH  = DIVISOR_WIDTH + 2;  // 2r + b in [-2D, 2D), signed
+  localparam integer COUNT_WIDTH = $clog2(QUOTIENT_WIDTH);
+  localparam integer WIDTH       = DIVISOR_WIDTH + QUOTIENT_WIDTH;  // the remainder's, as the dividend's
 
-  // Non-restoring: the remainder may go negative, and the next step adds
-  // the divisor back instead of restoring first. Each step's result equals
-  // the restoring divider's trial difference, so the quotient bits
-  // (result >= 0) are the same.
+  // The remainder stays in place and the divisor moves: step k (k = 1 ..
+  // QUOTIENT_WIDTH) tries r - D 2^(QUOTIENT_WIDTH - k). A trial that does
+  // not go negative becomes the remainder; one that does is simply not
+  // taken (the flops' clock enable is the trial's inverted sign), so no
+  // multiplexer follows the adder: the loop is one carry chain, and its
+  // sign drives the enables and the quotient bit. The shifted divisor is a
+  // register (inverted, so the adder adds it with a carry in of 1).
   //
-  // The adder sees registers only and feeds registers only: the remainder
-  // and the next addend. The addend register holds the dividend's upper
-  // bits while idle (the remainder is 0 then, so the first clock of a
-  // division loads the remainder through the adder) and then +D or -D as
-  // the new remainder's sign asks, chosen after the adder. So the carry
-  // chain has no LUT in front of it and none between it and the remainder.
-  // The dividend and the divisor must hold from the clock before `start`.
-  reg  [REM_WIDTH-2:0]      remainder_q;  // in [-D, D), two's complement
-  reg  [QUOTIENT_WIDTH:0]   low_q;        // a 0, then the dividend bits still to bring down, next at the top
+  // A division's first clock loads the dividend through the same adder:
+  // the remainder was cleared (the flops' synchronous reset, which wins
+  // over the enable) in the start clock, and the operand register holds
+  // the dividend with no carry in.
+  reg  [WIDTH-1:0]          remainder_q;
+  reg  [WIDTH:0]            operand_q;    // ~(D 2^p) with carry in 1, or the dividend with carry in 0
+  reg                       carry_in_q;
+  reg  [WIDTH:0]            first_operand_q;  // ~(D 2^(QUOTIENT_WIDTH-1)), for the first step
   reg  [QUOTIENT_WIDTH-1:0] quotient_q;   // inverted quotient bits
-  reg  [REM_WIDTH-1:0]      plus_q, minus_q;  // +D and -D
-  reg  [REM_WIDTH-1:0]      addend_q;
-  reg  [STEP_WIDTH-1:0]     steps_q;
-  reg                       busy_q;
+  reg  [COUNT_WIDTH-1:0]    count_q;      // steps left after this clock's
+  reg                       stepping_q;   // this clock is a division's first clock or a step before its last
+  reg                       loading_q;    // this clock is a division's first clock
+  reg                       busy_q;       // the clock before was a step (drives done)
   reg                       done_q;
 
-  wire                 launch    = start && !busy_q;
-  wire                 finish    = busy_q && (steps_q == 1);
-  wire                 busy_next = launch || (busy_q && !finish);
-  wire [REM_WIDTH-1:0] result    = {remainder_q, low_q[QUOTIENT_WIDTH]} + addend_q;
-  // result lies in [-D, D): REM_WIDTH - 1 bits hold it, and its sign is
-  // the inverted quotient bit (stored as is, inverted at the output).
-  wire                 borrow    = result[REM_WIDTH-2];
-  // The sign arrives last, so it picks between two candidates built from
-  // registers; while idle both are the dividend's upper bits.
-  wire [REM_WIDTH-1:0] loaded    = {2'b00, dividend[QUOTIENT_WIDTH +: DIVISOR_WIDTH]};
-  wire [REM_WIDTH-1:0] after_negative = busy_next ? plus_q : loaded;
-  wire [REM_WIDTH-1:0] after_positive = busy_next ? minus_q : loaded;
+  wire             final_step = stepping_q && (count_q == {COUNT_WIDTH{1'b0}});
+  wire [WIDTH:0]   trial      = {1'b0, remainder_q} + operand_q + {{WIDTH{1'b0}}, carry_in_q};
+  wire             negative   = trial[WIDTH];
 
   always @(posedge clk) begin
     if (rst) begin
-      busy_q  <= 1'b0;
-      done_q  <= 1'b0;
-      steps_q <= {STEP_WIDTH{1'b0}};
+      stepping_q <= 1'b0;
+      loading_q  <= 1'b0;
+      busy_q     <= 1'b0;
+      done_q     <= 1'b0;
+      count_q    <= {COUNT_WIDTH{1'b0}};
     end else begin
-      done_q <= finish;
-      if (launch) begin
-        busy_q  <= 1'b1;
-        steps_q <= QUOTIENT_WIDTH[STEP_WIDTH-1:0];
-      end else if (busy_q) begin
-        steps_q <= steps_q - 1'b1;
-        if (finish) busy_q <= 1'b0;
-      end
+      stepping_q <= start || (stepping_q && !final_step);
+      loading_q  <= start;
+      busy_q     <= stepping_q;
+      done_q     <= busy_q && !stepping_q;
+      // The first clock plus QUOTIENT_WIDTH - 1 steps; the last step is
+      // the clock after them (last_step).
+      if (start)           count_q <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 1'b1;
+      else if (stepping_q) count_q <= count_q - 1'b1;
     end
   end
 
   always @(posedge clk) begin
-    // Cleared (the flops' synchronous reset) whenever the next clock is
-    // not a step, so that it is 0 in every launch clock.
-    if (!busy_next) remainder_q <= {(REM_WIDTH-1){1'b0}};
-    else            remainder_q <= result[REM_WIDTH-2:0];
-    quotient_q <= {quotient_q[QUOTIENT_WIDTH-2:0], borrow};
-    addend_q   <= borrow ? after_negative : after_positive;
-    low_q      <= busy_next ? {low_q[QUOTIENT_WIDTH-1:0], 1'b0} : {1'b0, dividend[QUOTIENT_WIDTH-1:0]};
-    if (!busy_next) begin
-      plus_q  <= {2'b00, divisor};
-      minus_q <= -{2'b00, divisor};
+    if (rst || start)   remainder_q <= {WIDTH{1'b0}};
+    else if (!negative) remainder_q <= trial[WIDTH-1:0];
+  end
+
+  always @(posedge clk) begin
+    quotient_q <= {quotient_q[QUOTIENT_WIDTH-2:0], negative};
+    carry_in_q <= !start;
+    if (start) begin
+      operand_q       <= {1'b0, dividend};
+      first_operand_q <= ~({{(QUOTIENT_WIDTH+1){1'b0}}, divisor} << (QUOTIENT_WIDTH - 1));
+    end else if (loading_q) begin
+      operand_q <= first_operand_q;
+    end else begin
+      operand_q <= {1'b1, operand_q[WIDTH:1]};  // ~(D 2^(p-1)) from ~(D 2^p)
     end
   end
 
-  // The top bit of the sum only repeats the sign.
-  /* verilator lint_off UNUSEDSIGNAL */
-  wire unused_top = result[REM_WIDTH-1];
-  /* verilator lint_on UNUSEDSIGNAL */
-
-  assign done     = done_q;
-  assign quotient = ~quotient_q;
+  assign last_step_next = final_step;
+  assign done           = done_q;
+  assign quotient       = ~quotient_q;
 
 endmodule
 

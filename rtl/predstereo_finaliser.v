@@ -38,8 +38,8 @@ module predstereo_finaliser #(
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
-  reg        arm_q;        // the first division's dividend is being prepared
-  reg        first_q;      // launch the first division (the divider has sampled its dividend)
+  reg        arm_q;        // start the first division: its dividend is ready in this clock
+  reg        first_q;      // the first division's first step
   reg  [2:0] step_q;       // division in flight: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
   reg        no_pixels_q;
@@ -47,7 +47,14 @@ module predstereo_finaliser #(
 
   wire        div_done;
   wire [QUOTIENT_WIDTH-1:0] div_quotient;
-  wire        div_start = first_q || (div_done && step_q != 3'd7);
+  wire        div_last_step_next;
+  // The divider samples a division's operands in its start clock: the
+  // first with arm_q, each further one in the previous one's last step.
+  // div_start_q is that, computed a clock ahead (it steers ~180 flops in
+  // the divider). div_launch is the clock a division begins.
+  reg         div_start_q;
+  wire        arm_next   = start && !running_q;
+  wire        div_launch = first_q || (div_done && step_q != 3'd7);
 
   // A frame of rejected lines only has N = 0: every feature is then 0.
   wire [QUOTIENT_WIDTH-1:0] result = no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
@@ -91,13 +98,14 @@ module predstereo_finaliser #(
       .DIVISOR_WIDTH (PIXEL_WIDTH),
       .QUOTIENT_WIDTH(QUOTIENT_WIDTH)
   ) u_divider (
-      .clk     (clk),
-      .rst     (rst),
-      .start   (div_start),
-      .dividend(dividend_q),
-      .divisor (pixels),
-      .done    (div_done),
-      .quotient(div_quotient)
+      .clk            (clk),
+      .rst            (rst),
+      .start          (div_start_q),
+      .last_step_next (div_last_step_next),
+      .dividend       (dividend_q),
+      .divisor        (pixels),
+      .done           (div_done),
+      .quotient       (div_quotient)
   );
 
   // Means are below 2^16 (S <= 255 N), so the squarer takes the low bits.
@@ -138,20 +146,22 @@ module predstereo_finaliser #(
   always @(posedge clk) begin
     if (rst) begin
       running_q  <= 1'b0;
-      arm_q      <= 1'b0;
-      first_q    <= 1'b0;
+      arm_q       <= 1'b0;
+      div_start_q <= 1'b0;
+      first_q     <= 1'b0;
       step_q     <= 3'd0;
       done_q     <= 1'b0;
       upcoming_q <= 8'd1;
     end else begin
       done_q     <= 1'b0;
-      arm_q      <= start && !running_q;
-      first_q    <= arm_q;
-      if (start && !running_q) begin
+      arm_q       <= arm_next;
+      div_start_q <= arm_next || (div_last_step_next && step_q != 3'd7);
+      first_q     <= arm_q;
+      if (arm_next) begin
         running_q  <= 1'b1;
         step_q     <= 3'd0;
         upcoming_q <= 8'd2;
-      end else if (div_start && !first_q) begin
+      end else if (div_launch && !first_q) begin
         step_q     <= step_q + 3'd1;
         upcoming_q <= {upcoming_q[6:0], upcoming_q[7]};  // after division 7 comes 0, as when idle
       end

@@ -39,32 +39,40 @@ async def quotients_match(dut: object) -> None:
     rng, _ = bench_rng(41)
     dut.start.value = 0
     await start_clock_and_reset(dut)
+    # The operands count in the start clock only (they read 0 otherwise).
+    # Every other division starts in its predecessor's last step (the clock
+    # after last_step_next), as the finaliser starts them; the others leave
+    # a gap of two clocks.
+    last_step_nexts: set[int] = set()
+    quotients: dict[int, int] = {}
+
+    async def clock_until(when: int) -> None:
+        while True:
+            now = cycle()
+            assert int(dut.last_step_next.value) == (now in last_step_nexts), f"last_step_next wrong in clock {now}"
+            assert int(dut.done.value) == (now in quotients), f"done wrong in clock {now}"
+            if now in quotients:
+                assert int(dut.quotient.value) == quotients[now], \
+                    f"quotient {int(dut.quotient.value)} != {quotients[now]} in clock {now}"
+            if now >= when:
+                return
+            await FallingEdge(dut.clk)
+            dut.start.value = 0
+            dut.dividend.value = 0
+            dut.divisor.value = 0
+
     pairs = operand_pairs(rng, divisor_width, quotient_width)
-    # Operands hold from the clock before `start` through the start clock.
-    # Every other division starts in the clock its predecessor is done, as
-    # the finaliser starts them, with its operands set in the clock before.
-    dut.dividend.value, dut.divisor.value = pairs[0]
-    await FallingEdge(dut.clk)
+    started = cycle()
     for index, (dividend, divisor) in enumerate(pairs):
+        last_step_nexts.add(started + quotient_width)
+        quotients[started + quotient_width + 2] = dividend // divisor
+        dut.dividend.value, dut.divisor.value = dividend, divisor
         dut.start.value = 1
-        started = cycle() + 1
-        await FallingEdge(dut.clk)
-        dut.start.value = 0
-        dut.dividend.value = 0  # the divider must have sampled its operands
-        dut.divisor.value = 0
-        back_to_back = index % 2 == 0 and index + 1 < len(pairs)
-        while cycle() < started + quotient_width - 1:
-            assert not int(dut.done.value), f"done after {cycle() - started} clocks"
-            await FallingEdge(dut.clk)
-        if index + 1 < len(pairs):
-            dut.dividend.value, dut.divisor.value = pairs[index + 1]
-        await FallingEdge(dut.clk)
-        assert int(dut.done.value), f"no done after {quotient_width} clocks"
-        got = int(dut.quotient.value)
-        assert got == dividend // divisor, f"{dividend} / {divisor}: {got} != {dividend // divisor}"
-        if not back_to_back:
-            await FallingEdge(dut.clk)
-            assert not int(dut.done.value), "done lasts one clock"
+        gap = 0 if index % 2 == 0 else 2
+        started += quotient_width + 1 + gap
+        await clock_until(started)
+    await clock_until(started + 4)
+    assert max(quotients) < cycle(), "the last division was not checked"
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
