@@ -3,8 +3,8 @@
 //
 // Pipeline: input register -> line checks (registered) -> masking, adder
 // and popcount trees (TREE_PIPE levels registered; the default, every sum
-// level, gives one carry chain a clock) -> frame accumulators (count stage,
-// sum stage) -> snapshot -> finaliser. The stream runs at one beat per
+// level, gives one carry chain a clock) -> frame accumulators (count, gate
+// and sum stages) -> snapshot -> finaliser. The stream runs at one beat per
 // clock; tready falls only when a finished frame would have to wait for a
 // finaliser still busy with the frame before (a frame shorter than the
 // finaliser's run of about 200 clocks).
@@ -62,8 +62,8 @@ module predstereo_datapath #(
   // (pending_q == 0) || (pending_q == 1 && finaliser_free). Both are
   // registers, so tready is computed a clock ahead from their next values
   // and is a register itself, the same signal clock for clock, with no
-  // logic between it and the upstream handshake.
-  // The late handshake only chooses between two precomputed answers.
+  // logic between it and the upstream handshake. The late handshake only
+  // chooses between two precomputed answers.
   reg        tready_q;
   wire       beat_in      = s_axis_tvalid && tready_q;
   wire       last_in      = beat_in && s_axis_tlast;

@@ -71,7 +71,7 @@ module predstereo_divider #(
       busy_q     <= stepping_q;
       done_q     <= busy_q && !stepping_q;
       // The first clock plus QUOTIENT_WIDTH - 1 steps; the last step is
-      // the clock after them (last_step).
+      // the clock after them (the one last_step_next announces).
       if (start)           count_q <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 1'b1;
       else if (stepping_q) count_q <= count_q - 1'b1;
     end

@@ -60,10 +60,10 @@ module predstereo_finaliser #(
   wire [QUOTIENT_WIDTH-1:0] result = no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
 
   // The next division's dividend is built a division ahead, in a register,
-  // so that a launch costs no logic: division 0 while idle, k + 1 while k
-  // runs (the divider samples it in the clock before its start). upcoming_q
-  // is that division, one-hot, so the choice is an AND-OR
-  // of eight sources (two LUT levels) instead of an increment and a mux.
+  // so that a start costs no logic: division 0 while idle, k + 1 while k
+  // runs (the divider samples it in its start clock). upcoming_q is that
+  // division, one-hot, so the choice is an AND-OR of eight sources (two
+  // LUT levels) instead of an increment and a mux.
   reg [7:0] upcoming_q;
   localparam integer PAD_MEAN = DIVIDEND_WIDTH - (PIXEL_WIDTH + 8) - 8;
   localparam integer PAD_DARK = DIVIDEND_WIDTH - PIXEL_WIDTH - 19;
@@ -145,15 +145,15 @@ module predstereo_finaliser #(
 
   always @(posedge clk) begin
     if (rst) begin
-      running_q  <= 1'b0;
+      running_q   <= 1'b0;
       arm_q       <= 1'b0;
       div_start_q <= 1'b0;
       first_q     <= 1'b0;
-      step_q     <= 3'd0;
-      done_q     <= 1'b0;
-      upcoming_q <= 8'd1;
+      step_q      <= 3'd0;
+      done_q      <= 1'b0;
+      upcoming_q  <= 8'd1;
     end else begin
-      done_q     <= 1'b0;
+      done_q      <= 1'b0;
       arm_q       <= arm_next;
       div_start_q <= arm_next || (div_last_step_next && step_q != 3'd7);
       first_q     <= arm_q;

@@ -36,8 +36,7 @@ module predstereo_regs #(
     input  wire [79:0]   result_features,
     input  wire          busy,
     // Configuration
-    output wire          enable,
-    output wire          enable_next,      // enable of the next clock
+    output wire          enable_next,      // CTRL.enable of the next clock (the top's stream gating is a register)
     output wire          irq,
     output wire          soft_reset,
     output wire          soft_reset_next,  // soft_reset of the next clock
@@ -207,7 +206,6 @@ module predstereo_regs #(
     end
   end
 
-  assign enable     = enable_q;
   assign irq        = ready_q && irq_enable_q;
   assign soft_reset = soft_reset_q;
   assign conf_min   = conf_min_q;

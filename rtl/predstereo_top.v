@@ -43,11 +43,6 @@ module predstereo_top #(
 );
 
   wire        soft_reset;
-  // The stream gating uses CTRL.enable's next state (enable_next); the
-  // register itself serves the regs testbench and a reader of the netlist.
-  /* verilator lint_off UNUSEDSIGNAL */
-  wire        enable;
-  /* verilator lint_on UNUSEDSIGNAL */
   wire [7:0]  conf_min;
   wire [712:0] sel_nodes, conf_nodes;
   wire [31:0]  sel_leaves;
@@ -177,7 +172,6 @@ module predstereo_top #(
       .result_pixels     (pixels),
       .result_features   (features),
       .busy              (dp_busy || pred_busy || discard_q),
-      .enable            (enable),
       .enable_next       (enable_next),
       .irq               (irq),
       .soft_reset        (soft_reset),

@@ -60,7 +60,8 @@ async def reset_values(dut: object) -> None:
     for address, value in expected.items():
         got = await apb.read(address)
         assert got == value, f"{address:#05x} after reset: {got:#x}, expected {value:#x}"
-    assert int(dut.irq.value) == 0 and int(dut.enable.value) == 1
+    # With no CTRL write under way, enable_next is CTRL.enable itself.
+    assert int(dut.irq.value) == 0 and int(dut.enable_next.value) == 1
 
 
 @cocotb.test(timeout_time=20, timeout_unit="ms")
@@ -70,7 +71,7 @@ async def write_and_read_back(dut: object) -> None:
     await apb.write(regmap.CTRL, 0xFFFF_FFFB)   # all but soft reset
     assert await apb.read(regmap.CTRL) == 0b11
     await apb.write(regmap.CTRL, 0)
-    assert await apb.read(regmap.CTRL) == 0 and int(dut.enable.value) == 0
+    assert await apb.read(regmap.CTRL) == 0 and int(dut.enable_next.value) == 0
     await apb.write(regmap.CONF_MIN, 0x1234)
     assert await apb.read(regmap.CONF_MIN) == 0x34 and int(dut.conf_min.value) == 0x34
     tree_addresses = [a for a in regmap.mapped_addresses() if a >= regmap.SEL_NODE]
