@@ -9,6 +9,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from predstereo.errors import InputError
 
 pytest.importorskip("sky130", reason="the synthesis tools are not installed (pip install -e '.[synth]')")
 
@@ -74,6 +75,37 @@ def test_fpga_report_on_a_small_module(tmp_path: Path) -> None:
     fast = parsed["builds"]["small, grade 8"]
     assert fast["speed_grade"] == 8 and parsed["builds"]["small"]["speed_grade"] == 6
     assert fast["resources"] == parsed["builds"]["small"]["resources"], "a speed grade changes timing, not the netlist"
+    for build in parsed["builds"].values():
+        run_ = build["runs"][0]
+        # Two timing engines on one routed design: nextpnr's own analysis and
+        # the longest-path pass over its SDF must name the same worst path.
+        assert abs(1000.0 / run_["sdf_worst_ns"] - run_["fmax_mhz"]) < 0.2, run_
+        assert run_["near_critical"] == [] or run_["near_critical"][0]["worst_ns"] == run_["sdf_worst_ns"]
+
+
+def test_sdf_timing_by_hand(tmp_path: Path) -> None:
+    """A two-flop SDF whose longest path is known: 100 + 300 + 200 + 50 ps."""
+    from predstereo.perf.sdf_timing import analyse
+
+    sdf = tmp_path / "tiny.sdf"
+    sdf.write_text("""(DELAYFILE (SDFVERSION "3.0") (DIVIDER /) (TIMESCALE 1ps)
+  (CELL (CELLTYPE "top") (INSTANCE )
+    (DELAY (ABSOLUTE
+      (INTERCONNECT a_q/Q lut/A (10:20:300) (10:20:300))
+      (INTERCONNECT a_q/Q lut/B (10:20:30) (10:20:30))
+      (INTERCONNECT lut/F b_q/DI (0:0:0) (0:0:0)))))
+  (CELL (CELLTYPE "TRELLIS_FF") (INSTANCE a_q) (DELAY (ABSOLUTE (IOPATH CLK Q (90:95:100) (90:95:100)))))
+  (CELL (CELLTYPE "TRELLIS_COMB") (INSTANCE lut)
+    (DELAY (ABSOLUTE (IOPATH A F (150:175:200) (150:175:200)) (IOPATH B F (1:1:1) (1:1:1)))))
+  (CELL (CELLTYPE "TRELLIS_FF") (INSTANCE b_q) (DELAY (ABSOLUTE (IOPATH CLK Q (90:95:100) (90:95:100))))
+    (TIMINGCHECK (SETUPHOLD (posedge DI) (posedge CLK) (50:50:50) (0:0:0)))))
+""")
+    summary = analyse(sdf, period_ns=0.7)
+    assert summary.worst_ns == 0.65 and summary.endpoints == 1
+    assert [(g.source, g.destination, g.endpoints) for g in summary.groups] == [("a_q", "b_q", 1)]
+    (tmp_path / "cut.sdf").write_text(sdf.read_text()[:200])
+    with pytest.raises(InputError):
+        analyse(tmp_path / "cut.sdf", period_ns=1.0)
 
 
 def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
