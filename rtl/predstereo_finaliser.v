@@ -38,8 +38,6 @@ module predstereo_finaliser #(
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
-  reg        arm_q;        // start the first division: its dividend is ready in this clock
-  reg        first_q;      // the first division's first step
   reg  [2:0] step_q;       // division in flight: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
   reg        no_pixels_q;
@@ -49,12 +47,11 @@ module predstereo_finaliser #(
   wire [QUOTIENT_WIDTH-1:0] div_quotient;
   wire        div_last_step_next;
   // The divider samples a division's operands in its start clock: the
-  // first with arm_q, each further one in the previous one's last step.
-  // div_start_q is that, computed a clock ahead (it steers ~180 flops in
-  // the divider). div_launch is the clock a division begins.
+  // first in the clock after `arm` (its dividend is ready then), each
+  // further one in the previous one's last step. div_start_q is that,
+  // computed a clock ahead (it steers ~180 flops in the divider).
   reg         div_start_q;
-  wire        arm_next   = start && !running_q;
-  wire        div_launch = first_q || (div_done && step_q != 3'd7);
+  wire        arm = start && !running_q;  // a frame starts the finaliser
 
   // A frame of rejected lines only has N = 0: every feature is then 0.
   wire [QUOTIENT_WIDTH-1:0] result = no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
@@ -146,22 +143,18 @@ module predstereo_finaliser #(
   always @(posedge clk) begin
     if (rst) begin
       running_q   <= 1'b0;
-      arm_q       <= 1'b0;
       div_start_q <= 1'b0;
-      first_q     <= 1'b0;
       step_q      <= 3'd0;
       done_q      <= 1'b0;
       upcoming_q  <= 8'd1;
     end else begin
       done_q      <= 1'b0;
-      arm_q       <= arm_next;
-      div_start_q <= arm_next || (div_last_step_next && step_q != 3'd7);
-      first_q     <= arm_q;
-      if (arm_next) begin
+      div_start_q <= arm || (div_last_step_next && step_q != 3'd7);
+      if (arm) begin
         running_q  <= 1'b1;
         step_q     <= 3'd0;
         upcoming_q <= 8'd2;
-      end else if (div_launch && !first_q) begin
+      end else if (div_done && step_q != 3'd7) begin  // no division is in flight when a frame arms
         step_q     <= step_q + 3'd1;
         upcoming_q <= {upcoming_q[6:0], upcoming_q[7]};  // after division 7 comes 0, as when idle
       end

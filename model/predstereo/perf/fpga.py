@@ -64,9 +64,9 @@ def summarize(util: dict) -> dict:
             "DSP": util.get("MULT18X18D", 0)}
 
 
-def workers() -> int:
+def workers(seeds: tuple) -> int:
     """One nextpnr per core, at most one per seed: each run is single-threaded."""
-    return max(1, min(len(SEEDS), os.cpu_count() or 1))
+    return max(1, min(len(seeds), os.cpu_count() or 1))
 
 
 def seeds_summary(tag: str, name: str, seeds: tuple, folder: Path, speed: int) -> dict:
@@ -74,7 +74,7 @@ def seeds_summary(tag: str, name: str, seeds: tuple, folder: Path, speed: int) -
         print(f"nextpnr {name} seed {seed} ...", file=sys.stderr, flush=True)
         return place_and_route(tag, seed, folder, speed)
 
-    with ThreadPoolExecutor(max_workers=workers()) as pool:
+    with ThreadPoolExecutor(max_workers=workers(seeds)) as pool:
         runs = list(pool.map(one, seeds))
     fmaxes = [r["fmax_mhz"] for r in runs if r["fmax_mhz"]]
     return {"speed_grade": speed, "runs": runs, "median_fmax_mhz": statistics.median(fmaxes) if fmaxes else None,

@@ -37,10 +37,6 @@ class TimingSummary:
     endpoints: int
     groups: list[EndpointGroup]
 
-    @property
-    def fmax_mhz(self) -> float:
-        return 1000.0 / self.worst_ns
-
 
 def _parse(text: str) -> list:
     stack: list[list] = [[]]
