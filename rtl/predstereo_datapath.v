@@ -95,19 +95,38 @@ module predstereo_datapath #(
     beat_q <= s_axis_tdata;
   end
 
+  // The pixel counts again, one copy per channel's slot mask (each copy
+  // drives 21 mask LUTs per image; one register could not reach all 63
+  // besides the status checks). `keep` stops synthesis from merging the
+  // copies into beat_q.
+  localparam integer MASK_COPIES = 3;
+  reg [5*MASK_COPIES-1:0] mask_count_l_q, mask_count_r_q;
+  genvar copy;
+  generate
+    for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_mask_count
+      (* keep *) always @(posedge clk) begin
+        mask_count_l_q[5*copy +: 5] <= s_axis_tdata[LINE_BITS-8 +: 5];
+        mask_count_r_q[5*copy +: 5] <= s_axis_tdata[2*LINE_BITS-8 +: 5];
+      end
+    end
+  endgenerate
+
   // ---------------------------------------------------------- line decode
   // The status checks take a clock of their own (inside line_decode); the
   // pixel bytes and the side-band wait beside them.
   wire [4:0]                 line_pixels;
-  wire [PIXELS_PER_LINE-1:0] slot_valid_l, slot_valid_r;
+  wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l, slot_valid_r;
   wire                       line_proto_error;
 
   predstereo_line_decode #(
-      .PIXELS_PER_LINE(PIXELS_PER_LINE)
+      .PIXELS_PER_LINE(PIXELS_PER_LINE),
+      .MASK_COPIES    (MASK_COPIES)
   ) u_decode (
       .clk         (clk),
       .status_l    (beat_q[LINE_BITS-1 -: 8]),
       .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
+      .mask_count_l(mask_count_l_q),
+      .mask_count_r(mask_count_r_q),
       .last        (beat_last_q),
       .pixel_count (line_pixels),
       .slot_valid_l(slot_valid_l),

@@ -11,16 +11,19 @@
 `default_nettype none
 
 module predstereo_line_decode #(
-    parameter integer PIXELS_PER_LINE = 21  // pixel slots per 64-byte line
+    parameter integer PIXELS_PER_LINE = 21,  // pixel slots per 64-byte line
+    parameter integer MASK_COPIES     = 3    // copies of each slot mask (one per channel)
 ) (
-    input  wire                       clk,
-    input  wire [7:0]                 status_l,
-    input  wire [7:0]                 status_r,
-    input  wire                       last,
-    output wire [4:0]                 pixel_count,
-    output wire [PIXELS_PER_LINE-1:0] slot_valid_l,  // slots below the left count
-    output wire [PIXELS_PER_LINE-1:0] slot_valid_r,  // slots below the right count
-    output wire                       proto_error
+    input  wire                                   clk,
+    input  wire [7:0]                             status_l,
+    input  wire [7:0]                             status_r,
+    input  wire [5*MASK_COPIES-1:0]               mask_count_l,  // status_l[4:0] again, in copies
+    input  wire [5*MASK_COPIES-1:0]               mask_count_r,  // status_r[4:0] again, in copies
+    input  wire                                   last,
+    output wire [4:0]                             pixel_count,
+    output wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l,  // slots below the left count, per copy
+    output wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_r,  // slots below the right count, per copy
+    output wire                                   proto_error
 );
 
   wire [4:0] count_l = status_l[4:0];
@@ -59,16 +62,22 @@ module predstereo_line_decode #(
 
   // Each image's slot mask follows its own count, one 5-input LUT a slot:
   // a line whose counts are bad carries pixel_count 0 and is never
-  // accumulated, so what its masks say does not matter. Two masks, not one,
-  // halve the fanout of each mask bit (a mask bit gates 25 bits per image).
-  reg [PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
-  genvar slot;
+  // accumulated, so what its masks say does not matter. Each mask is built
+  // in copies, one per channel, each from its own copy of the count: one
+  // mask bit gating all 25 bits of a pixel, or one count bit driving all 42
+  // mask LUTs, could not reach them within a clock.
+  reg [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
+  genvar slot, copy;
   generate
-    for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
-      localparam [31:0] COVERS = count_mask(slot + 1, 31);  // counts that include this slot
-      always @(posedge clk) begin
-        slot_valid_l_q[slot] <= COVERS[count_l];
-        slot_valid_r_q[slot] <= COVERS[count_r];
+    for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_copy
+      wire [4:0] copy_count_l = mask_count_l[5*copy +: 5];
+      wire [4:0] copy_count_r = mask_count_r[5*copy +: 5];
+      for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
+        localparam [31:0] COVERS = count_mask(slot + 1, 31);  // counts that include this slot
+        always @(posedge clk) begin
+          slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= COVERS[copy_count_l];
+          slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= COVERS[copy_count_r];
+        end
       end
     end
   endgenerate

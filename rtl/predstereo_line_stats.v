@@ -9,7 +9,7 @@ module predstereo_line_stats #(
 ) (
     input  wire                                   clk,
     input  wire [3*PIXELS_PER_LINE*8-1:0]         channels,    // R bytes, then G, then B
-    input  wire [PIXELS_PER_LINE-1:0]             slot_valid,
+    input  wire [3*PIXELS_PER_LINE-1:0]           slot_valid,  // the slot mask three times: for R (and the dark test), G, B
     output wire [8+$clog2(PIXELS_PER_LINE)-1:0]   sum_red,
     output wire [8+$clog2(PIXELS_PER_LINE)-1:0]   sum_green,
     output wire [8+$clog2(PIXELS_PER_LINE)-1:0]   sum_blue,
@@ -26,21 +26,24 @@ module predstereo_line_stats #(
                                                                    : TREE_PIPE;
 
   // Invalid slots hold whatever the ISP left there: zero them before summing.
-  wire [CHANNEL_BITS-1:0]      byte_mask;
+  wire [3*CHANNEL_BITS-1:0]    byte_mask;
   wire [PIXELS_PER_LINE*4-1:0] red_upper, green_upper, blue_upper;
   genvar p;
   generate
     for (p = 0; p < PIXELS_PER_LINE; p = p + 1) begin : g_slot
-      assign byte_mask[p*8 +: 8]   = {8{slot_valid[p]}};
+      assign byte_mask[0*CHANNEL_BITS + p*8 +: 8] = {8{slot_valid[0*PIXELS_PER_LINE + p]}};
+      assign byte_mask[1*CHANNEL_BITS + p*8 +: 8] = {8{slot_valid[1*PIXELS_PER_LINE + p]}};
+      assign byte_mask[2*CHANNEL_BITS + p*8 +: 8] = {8{slot_valid[2*PIXELS_PER_LINE + p]}};
       assign red_upper[p*4 +: 4]   = channels[0*CHANNEL_BITS + p*8 + 4 +: 4];
       assign green_upper[p*4 +: 4] = channels[1*CHANNEL_BITS + p*8 + 4 +: 4];
       assign blue_upper[p*4 +: 4]  = channels[2*CHANNEL_BITS + p*8 + 4 +: 4];
     end
   endgenerate
 
-  wire [CHANNEL_BITS-1:0] red   = channels[0*CHANNEL_BITS +: CHANNEL_BITS] & byte_mask;
-  wire [CHANNEL_BITS-1:0] green = channels[1*CHANNEL_BITS +: CHANNEL_BITS] & byte_mask;
-  wire [CHANNEL_BITS-1:0] blue  = channels[2*CHANNEL_BITS +: CHANNEL_BITS] & byte_mask;
+  wire [3*CHANNEL_BITS-1:0] masked = channels & byte_mask;
+  wire [CHANNEL_BITS-1:0] red   = masked[0*CHANNEL_BITS +: CHANNEL_BITS];
+  wire [CHANNEL_BITS-1:0] green = masked[1*CHANNEL_BITS +: CHANNEL_BITS];
+  wire [CHANNEL_BITS-1:0] blue  = masked[2*CHANNEL_BITS +: CHANNEL_BITS];
   wire [PIXELS_PER_LINE-1:0] dark;
 
   predstereo_dark_detect #(
@@ -49,7 +52,7 @@ module predstereo_line_stats #(
       .red_upper  (red_upper),
       .green_upper(green_upper),
       .blue_upper (blue_upper),
-      .slot_valid (slot_valid),
+      .slot_valid (slot_valid[0 +: PIXELS_PER_LINE]),
       .dark       (dark)
   );
 

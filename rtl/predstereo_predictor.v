@@ -4,11 +4,11 @@
 // the label as feature 4, and gives the confidence. Sharing the tree is the
 // paper's choice: it costs the wait for pass 1 and saves 31 comparators.
 //
-// Timing, with `start` high in clock s (features must hold until s + 9):
+// Timing, with `start` high in clock s (features must hold until s + 10):
 //   s + 1   selection bank captured (tree load)
-//   s + 9   label out; confidence bank and CONF_MIN captured
-//   s + 17  confidence out
-//   s + 18  valid, label, confidence, low_conf
+//   s + 10  label out; confidence bank and CONF_MIN captured
+//   s + 19  confidence out
+//   s + 20  valid, label, confidence, low_conf
 // The tree registers its load and bank inputs itself (in copies, for the
 // fan-out), so it captures a bank the clock after `load`.
 // In pass 1, feature 4 reads 0 (SPEC: the label means something in the
@@ -18,7 +18,7 @@
 module predstereo_predictor (
     input  wire          clk,
     input  wire          rst,
-    input  wire          start,        // features valid; they hold at least 10 clocks
+    input  wire          start,        // features valid; they hold at least 11 clocks
     input  wire [79:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
     input  wire [712:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
     input  wire [31:0]   sel_leaves,   // 32 labels
@@ -32,8 +32,8 @@ module predstereo_predictor (
     output wire          low_conf
 );
 
-  // Tree load to result: load register, stage 1 capture ... stage 8 output.
-  localparam integer PASS_CLOCKS = 9;
+  // Tree load to result: load register, stage 1 capture ... stage 9 output.
+  localparam integer PASS_CLOCKS = 10;
   localparam integer LAST_PHASE  = 2 * PASS_CLOCKS - 2;
 
   // phase_q[p] is high p + 1 clocks after `start`. Pass 2 loads a clock

@@ -8,16 +8,17 @@
 // one LUT level after a route (200 MHz on an ECP5):
 //   0     load, bank      registered, in copies (see below)
 //   1     bank capture    node words and leaves of the chosen bank
-//   2     operand select  each node's feature value (features, label, 0)
-//   3     compare         31 x (operand > threshold)
-//   4..8  multiplexers    one tree depth a clock, from the leaves up
+//   2     operand halves  each node's candidates, two of five each side
+//   3     operand         the two halves ORed: the node's feature value
+//   4     compare         31 x (operand > threshold)
+//   5..9  multiplexers    one tree depth a clock, from the leaves up
 // The captured bank holds until the next load. Features are registered in
 // copies before stage 2 (one copy could not reach all 31 operand
 // selectors within a clock), the label is not: a feature vector presented
-// in clock c (one a clock if wanted) comes out in clock c + 8, together
+// in clock c (one a clock if wanted) comes out in clock c + 9, together
 // with the label presented in c + 1. A pass started by `load` in clock c
 // captures the bank at the end of c + 1, reads its features in c + 1 and
-// its label in c + 2, and has its result in c + 9.
+// its label in c + 2, and has its result in c + 10.
 `default_nettype none
 
 module predstereo_tree #(
@@ -75,7 +76,7 @@ module predstereo_tree #(
     end
   end
 
-  // --------------------------------- stages 2 and 3: operands, comparators
+  // ---------------------------- stages 2 to 4: operands, comparators
   localparam integer FEATURE_COPIES = 4;  // one per 8 nodes
   reg [FEATURE_COPIES*4*FEATURE_WIDTH-1:0] features_q;
   genvar k;
@@ -103,22 +104,27 @@ module predstereo_tree #(
       wire [4:0]               select    = selects_q[i*5 +: 5];
       wire [FEATURE_WIDTH-1:0] threshold = thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH];
       wire [4*FEATURE_WIDTH-1:0] node_features = features_q[(i/8)*4*FEATURE_WIDTH +: 4*FEATURE_WIDTH];
-      reg  [FEATURE_WIDTH-1:0] operand_q;
+      // The five-way AND-OR is ten inputs a bit: two LUT levels with a
+      // route between them, after the 20-way fan-out of each select bit,
+      // did not fit a clock. Each half is one 4-input LUT (the label side
+      // five inputs, on bit 0 only), and the OR one LUT more.
+      reg  [FEATURE_WIDTH-1:0] low_half_q, high_half_q, operand_q;
       // operand > threshold is the borrow of threshold - operand: taking it
       // straight from the carry chain's last sum bit spares a LUT level.
       wire [FEATURE_WIDTH:0]   difference = {1'b0, threshold} - {1'b0, operand_q};
       always @(posedge clk) begin
-        operand_q <= ({FEATURE_WIDTH{select[0]}} & node_features[0*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[1]}} & node_features[1*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[2]}} & node_features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     ({FEATURE_WIDTH{select[3]}} & node_features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
-                     {{(FEATURE_WIDTH-1){1'b0}}, select[4] & label};
+        low_half_q  <= ({FEATURE_WIDTH{select[0]}} & node_features[0*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                       ({FEATURE_WIDTH{select[1]}} & node_features[1*FEATURE_WIDTH +: FEATURE_WIDTH]);
+        high_half_q <= ({FEATURE_WIDTH{select[2]}} & node_features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                       ({FEATURE_WIDTH{select[3]}} & node_features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                       {{(FEATURE_WIDTH-1){1'b0}}, select[4] & label};
+        operand_q     <= low_half_q | high_half_q;
         go_right_q[i] <= difference[FEATURE_WIDTH];
       end
     end
   endgenerate
 
-  // -------------------------------- stages 4 to 8: one tree depth each
+  // -------------------------------- stages 5 to 9: one tree depth each
   // Level d holds the 2^d subtrees rooted at depth d: the leaf value and the
   // leaf slot each picks, plus the comparator results of the nodes above,
   // carried along. One 2:1 multiplexer level a clock keeps every path to a

@@ -1,5 +1,6 @@
 """predstereo_line_decode: every pair of status bytes' counts and EOF bits, with and without tlast,
-one status a clock, each checked the clock after."""
+one status a clock, each checked the clock after; each copy of each slot mask from its own copy of
+the count (the copies get different counts, so a crossed copy shows)."""
 
 from __future__ import annotations
 
@@ -7,12 +8,20 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.constants import BEAT_BYTES, LINE_BYTES, STATUS_BYTE
+from predstereo.constants import BEAT_BYTES, LINE_BYTES, PIXELS_PER_LINE, STATUS_BYTE
 from predstereo.features import line_checks
 from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.runner import SIMULATORS
 from predstereo.stream import Stream
 from tb_support import run
+
+MASK_COPIES = 3
+
+
+def mask_of(count: int) -> int:
+    """Slots below the count: a line with a bad count carries no pixels, so its mask is free, but
+    the RTL's is this one."""
+    return (1 << min(count, PIXELS_PER_LINE)) - 1
 
 
 @cocotb.test(timeout_time=100, timeout_unit="ms")
@@ -28,13 +37,18 @@ async def every_status_combination(dut: object) -> None:
     for i in range(len(stream)):
         dut.status_l.value = int(beats[i, STATUS_BYTE])
         dut.status_r.value = int(beats[i, LINE_BYTES + STATUS_BYTE])
+        # Copy c of the counts takes row i + 7c: a copy wired to the wrong mask gives a wrong mask.
+        rows = [(i + 7 * c) % len(stream) for c in range(MASK_COPIES)]
+        dut.mask_count_l.value = sum(int(count_l[r]) << (5 * c) for c, r in enumerate(rows))
+        dut.mask_count_r.value = sum(int(count_r[r]) << (5 * c) for c, r in enumerate(rows))
         dut.last.value = int(last[i])
         await FallingEdge(dut.clk)
         assert int(dut.pixel_count.value) == pixels[i], f"status {beats[i, STATUS_BYTE]:#x}/{beats[i, 127]:#x}"
         assert int(dut.proto_error.value) == int(proto[i])
-        # The mask matters only for a line that carries pixels (pixel_count > 0).
-        if pixels[i]:
-            assert int(dut.slot_valid_l.value) == int(dut.slot_valid_r.value) == (1 << int(pixels[i])) - 1
+        want_l = sum(mask_of(int(count_l[r])) << (PIXELS_PER_LINE * c) for c, r in enumerate(rows))
+        want_r = sum(mask_of(int(count_r[r])) << (PIXELS_PER_LINE * c) for c, r in enumerate(rows))
+        assert int(dut.slot_valid_l.value) == want_l, f"left masks, row {i}"
+        assert int(dut.slot_valid_r.value) == want_r, f"right masks, row {i}"
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)

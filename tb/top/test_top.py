@@ -220,7 +220,7 @@ class PassTimingTest(TopTest):
     and CONFIDENCE_PASS_LAG clocks before result_valid, and the window must see both trees (so a
     lag off by one clock cannot pass)."""
 
-    TOP_LATENCY = 230  # last beat to result_valid (docs/REGISTERS.md)
+    TOP_LATENCY = 232  # last beat to result_valid (docs/REGISTERS.md)
     SWEEP = range(-3, 3)
     ALWAYS_LEFT = (1 << 20) - 1  # root threshold: every B_L goes left; 0 sends any B_L > 0 right
 

@@ -1,8 +1,8 @@
 """predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn.
 
-The tree is an 8-stage pipeline with two banks: each check loads one tree into
+The tree is a 9-stage pipeline with two banks: each check loads one tree into
 one bank (the other bank holds a different tree, which must not leak in),
-then streams one feature vector a clock and reads each leaf 7 clocks later.
+then streams one feature vector a clock and reads each leaf 8 clocks after its label.
 """
 
 from __future__ import annotations
@@ -21,9 +21,9 @@ from tb_support import run
 
 TREES_PER_KIND = 12
 # Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their
-# register copies, then stages 2..8); the label, read in stage 2, a clock later.
-FEATURES_TO_LEAF = 8
-LABEL_TO_LEAF = 7
+# register copies, then stages 2..9); the label, read in stage 2, a clock later.
+FEATURES_TO_LEAF = 9
+LABEL_TO_LEAF = 8
 
 
 def pack(values: list[int], width: int) -> int:
