@@ -49,7 +49,10 @@ module predstereo_datapath #(
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
 
   // ---------------------------------------------------------------- input
+  // The count bits of beat_q are unused (the count copies below replace them).
+  /* verilator lint_off UNUSEDSIGNAL */
   reg  [1023:0] beat_q;
+  /* verilator lint_on UNUSEDSIGNAL */
   reg           beat_valid_q;
   reg           beat_last_q;
   reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
@@ -95,12 +98,15 @@ module predstereo_datapath #(
     beat_q <= s_axis_tdata;
   end
 
-  // The pixel counts again, one copy per channel's slot mask (each copy
-  // drives 21 mask LUTs per image; one register could not reach all 63
-  // besides the status checks). `keep` stops synthesis from merging the
-  // copies into beat_q.
+  // The pixel counts in copies: one for the status checks, one per
+  // channel's slot mask (each of those drives 21 mask LUTs per image; one
+  // register could not reach all 63 and the checks). `keep` stops
+  // synthesis from merging the copies, which share their inputs; beat_q's
+  // own count bits are left unused, or synthesis would merge one copy
+  // into them.
   localparam integer MASK_COPIES = 3;
   reg [5*MASK_COPIES-1:0] mask_count_l_q, mask_count_r_q;
+  reg [4:0]               check_count_l_q, check_count_r_q;
   genvar copy;
   generate
     for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_mask_count
@@ -110,6 +116,10 @@ module predstereo_datapath #(
       end
     end
   endgenerate
+  (* keep *) always @(posedge clk) begin
+    check_count_l_q <= s_axis_tdata[LINE_BITS-8 +: 5];
+    check_count_r_q <= s_axis_tdata[2*LINE_BITS-8 +: 5];
+  end
 
   // ---------------------------------------------------------- line decode
   // The status checks take a clock of their own (inside line_decode); the
@@ -123,8 +133,8 @@ module predstereo_datapath #(
       .MASK_COPIES    (MASK_COPIES)
   ) u_decode (
       .clk         (clk),
-      .status_l    (beat_q[LINE_BITS-1 -: 8]),
-      .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
+      .status_l    ({beat_q[LINE_BITS-1 -: 3], check_count_l_q}),
+      .status_r    ({beat_q[2*LINE_BITS-1 -: 3], check_count_r_q}),
       .mask_count_l(mask_count_l_q),
       .mask_count_r(mask_count_r_q),
       .last        (beat_last_q),

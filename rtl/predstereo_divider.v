@@ -1,29 +1,37 @@
-// Restoring divider with a shifting divisor, one quotient bit per clock.
-// It divides a (DIVISOR_WIDTH + QUOTIENT_WIDTH)-bit dividend whose upper
-// DIVISOR_WIDTH bits are below the divisor, so the quotient fits
-// QUOTIENT_WIDTH bits and only QUOTIENT_WIDTH steps are needed. The
-// feature divisions of SPEC section 3 all meet that precondition, which
-// saves the steps a general divider would spend on known-zero bits.
+// Two restoring dividers (lanes) with a shifting divisor, one quotient bit
+// per two clocks each, so two divisions overlap. Each divides a
+// (DIVISOR_WIDTH + QUOTIENT_WIDTH)-bit dividend whose upper DIVISOR_WIDTH
+// bits are below the divisor, so the quotient fits QUOTIENT_WIDTH bits and
+// only QUOTIENT_WIDTH steps are needed. The feature divisions of SPEC
+// section 3 all meet that precondition, which saves the steps a general
+// divider would spend on known-zero bits.
 //
-// Timing: `start` in clock s samples the operands (they may change from
-// s + 1 on); `last_step_next` is high in s + QUOTIENT_WIDTH, the division's
-// last step is s + QUOTIENT_WIDTH + 1, and `done`, with the quotient,
-// comes in s + QUOTIENT_WIDTH + 2. The next `start` may come in that last
-// step, so divisions run back to back, QUOTIENT_WIDTH + 1 clocks apart.
-// `start` steers about 180 flops: drive it from a register
-// (last_step_next tells a clock ahead when the last step comes).
+// A step is a trial clock (the subtraction, into a register) and a commit
+// clock (the trial's sign decides, through the remainder flops' clock
+// enables, whether it becomes the remainder). In one clock, the 45-bit
+// carry chain and the sign's fan-out to 45 enables, both after routes, did
+// not fit 5 ns on an ECP5. Two lanes started QUOTIENT_WIDTH + 1 clocks
+// apart give a quotient every QUOTIENT_WIDTH + 1 clocks, as one divider
+// with one-clock steps would, QUOTIENT_WIDTH clocks later.
+//
+// Timing of a lane: `start[l]` in clock s samples the operands (they may
+// change from s + 1 on); steps run from s + 1, trial and commit
+// alternating, so the last commit is s + 2 QUOTIENT_WIDTH, and `done`,
+// with the quotient, comes in s + 2 QUOTIENT_WIDTH + 1. A lane may start
+// again in its last commit. Starts of the two lanes must not share a
+// clock (the quotient output is shared). Each start[l] steers about 110
+// flops: drive it from a register.
 `default_nettype none
 
 module predstereo_divider #(
     parameter integer DIVISOR_WIDTH  = 24,  // width of the divisor (N)
-    parameter integer QUOTIENT_WIDTH = 20   // quotient bits, one per clock
+    parameter integer QUOTIENT_WIDTH = 20   // quotient bits, one per two clocks in each lane
 ) (
     input  wire                                    clk,
     input  wire                                    rst,
-    input  wire                                    start,     // idle or in the last step only
+    input  wire [1:0]                              start,     // start[l]: lane l takes the operands (idle or in its last commit)
     input  wire [DIVISOR_WIDTH+QUOTIENT_WIDTH-1:0] dividend,
     input  wire [DIVISOR_WIDTH-1:0]                divisor,
-    output wire                                    last_step_next,  // the next clock is a division's last step
     output wire                                    done,
     output wire [QUOTIENT_WIDTH-1:0]               quotient   // valid in the clock done is high
 );
@@ -31,73 +39,71 @@ module predstereo_divider #(
   localparam integer COUNT_WIDTH = $clog2(QUOTIENT_WIDTH);
   localparam integer WIDTH       = DIVISOR_WIDTH + QUOTIENT_WIDTH;  // the remainder's, as the dividend's
 
+  wire [1:0]                  lane_done;
+  wire [2*QUOTIENT_WIDTH-1:0] lane_quotient;
+
   // The remainder stays in place and the divisor moves: step k (k = 1 ..
   // QUOTIENT_WIDTH) tries r - D 2^(QUOTIENT_WIDTH - k). A trial that does
   // not go negative becomes the remainder; one that does is simply not
-  // taken (the flops' clock enable is the trial's inverted sign), so no
-  // multiplexer follows the adder: the loop is one carry chain, and its
-  // sign drives the enables and the quotient bit. The shifted divisor is a
-  // register (inverted, so the adder adds it with a carry in of 1).
-  //
-  // A division's first clock loads the dividend through the same adder:
-  // the remainder was cleared (the flops' synchronous reset, which wins
-  // over the enable) in the start clock, and the operand register holds
-  // the dividend with no carry in.
-  reg  [WIDTH-1:0]          remainder_q;
-  reg  [WIDTH:0]            operand_q;    // ~(D 2^p) with carry in 1, or the dividend with carry in 0
-  reg                       carry_in_q;
-  reg  [WIDTH:0]            first_operand_q;  // ~(D 2^(QUOTIENT_WIDTH-1)), for the first step
-  reg  [QUOTIENT_WIDTH-1:0] quotient_q;   // inverted quotient bits
-  reg  [COUNT_WIDTH-1:0]    count_q;      // steps left after this clock's
-  reg                       stepping_q;   // this clock is a division's first clock or a step before its last
-  reg                       loading_q;    // this clock is a division's first clock
-  reg                       busy_q;       // the clock before was a step (drives done)
-  reg                       done_q;
+  // taken (the enable is the trial's inverted sign), so no multiplexer
+  // follows the adder on the way back.
+  genvar lane;
+  generate
+    for (lane = 0; lane < 2; lane = lane + 1) begin : g_lane
+      reg  [WIDTH-1:0]          remainder_q;
+      reg  [WIDTH-1:0]          operand_q;    // D 2^p
+      reg  [WIDTH:0]            trial_q;      // remainder - operand, sign on top
+      reg  [QUOTIENT_WIDTH-1:0] quotient_q;
+      reg  [COUNT_WIDTH-1:0]    count_q;      // commits left after this clock's
+      reg                       stepping_q;   // the lane's steps are running
+      reg                       commit_q;     // this clock is a step's commit clock
+      reg                       done_q;
 
-  wire             final_step = stepping_q && (count_q == {COUNT_WIDTH{1'b0}});
-  wire [WIDTH:0]   trial      = {1'b0, remainder_q} + operand_q + {{WIDTH{1'b0}}, carry_in_q};
-  wire             negative   = trial[WIDTH];
+      wire lane_start   = start[lane];
+      wire final_commit = commit_q && (count_q == {COUNT_WIDTH{1'b0}});
+      wire taken        = !trial_q[WIDTH];
 
-  always @(posedge clk) begin
-    if (rst) begin
-      stepping_q <= 1'b0;
-      loading_q  <= 1'b0;
-      busy_q     <= 1'b0;
-      done_q     <= 1'b0;
-      count_q    <= {COUNT_WIDTH{1'b0}};
-    end else begin
-      stepping_q <= start || (stepping_q && !final_step);
-      loading_q  <= start;
-      busy_q     <= stepping_q;
-      done_q     <= busy_q && !stepping_q;
-      // The first clock plus QUOTIENT_WIDTH - 1 steps; the last step is
-      // the clock after them (the one last_step_next announces).
-      if (start)           count_q <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 1'b1;
-      else if (stepping_q) count_q <= count_q - 1'b1;
+      always @(posedge clk) begin
+        if (rst) begin
+          stepping_q <= 1'b0;
+          commit_q   <= 1'b0;
+          done_q     <= 1'b0;
+          count_q    <= {COUNT_WIDTH{1'b0}};
+        end else begin
+          done_q <= final_commit;
+          if (lane_start) begin
+            stepping_q <= 1'b1;
+            commit_q   <= 1'b0;
+            count_q    <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 1'b1;
+          end else if (stepping_q) begin
+            commit_q <= !commit_q;
+            if (commit_q) begin
+              count_q <= count_q - 1'b1;
+              if (final_commit) stepping_q <= 1'b0;
+            end
+          end
+        end
+      end
+
+      always @(posedge clk) begin
+        trial_q <= {1'b0, remainder_q} - {1'b0, operand_q};
+        // A start in the last commit wins over that commit: only the
+        // quotient is still wanted from the division that ends there.
+        if (lane_start)             remainder_q <= dividend;
+        else if (commit_q && taken) remainder_q <= trial_q[WIDTH-1:0];
+        if (lane_start)    operand_q <= {{QUOTIENT_WIDTH{1'b0}}, divisor} << (QUOTIENT_WIDTH - 1);
+        else if (commit_q) operand_q <= operand_q >> 1;
+        if (commit_q)      quotient_q <= {quotient_q[QUOTIENT_WIDTH-2:0], taken};
+      end
+
+      assign lane_done[lane]                                      = done_q;
+      assign lane_quotient[lane*QUOTIENT_WIDTH +: QUOTIENT_WIDTH] = quotient_q;
     end
-  end
+  endgenerate
 
-  always @(posedge clk) begin
-    if (rst || start)   remainder_q <= {WIDTH{1'b0}};
-    else if (!negative) remainder_q <= trial[WIDTH-1:0];
-  end
-
-  always @(posedge clk) begin
-    quotient_q <= {quotient_q[QUOTIENT_WIDTH-2:0], negative};
-    carry_in_q <= !start;
-    if (start) begin
-      operand_q       <= {1'b0, dividend};
-      first_operand_q <= ~({{(QUOTIENT_WIDTH+1){1'b0}}, divisor} << (QUOTIENT_WIDTH - 1));
-    end else if (loading_q) begin
-      operand_q <= first_operand_q;
-    end else begin
-      operand_q <= {1'b1, operand_q[WIDTH:1]};  // ~(D 2^(p-1)) from ~(D 2^p)
-    end
-  end
-
-  assign last_step_next = final_step;
-  assign done           = done_q;
-  assign quotient       = ~quotient_q;
+  assign done     = |lane_done;
+  assign quotient = lane_done[1] ? lane_quotient[QUOTIENT_WIDTH +: QUOTIENT_WIDTH]
+                                 : lane_quotient[0 +: QUOTIENT_WIDTH];
 
 endmodule
 

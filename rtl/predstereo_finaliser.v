@@ -1,12 +1,13 @@
 // Frame finaliser: turns a frame's sums into the four features of SPEC
 // section 3 with one shared divider, one squarer and one multiply-free MAC.
 //
-// Eight divisions run back to back: K_L, then the means of R, G, B of the
-// left image, then the same for the right. Each mean goes to the squarer
-// and the square into the bit-serial weighting while the divider already
-// works on the next division, so the whole frame costs one launch clock,
-// 8 divisions, one squarer latency and one weighting whatever the frame
-// size.
+// Eight divisions start QUOTIENT_WIDTH + 1 clocks apart, on the divider's
+// two lanes in turn: K_L, then the means of R, G, B of the left image,
+// then the same for the right. Each mean goes to the squarer and the
+// square into the bit-serial weighting while the divider already works on
+// the next divisions, so the whole frame costs two launch clocks, 8
+// division starts, one division, one squarer latency and one weighting
+// whatever the frame size.
 `default_nettype none
 
 module predstereo_finaliser #(
@@ -38,29 +39,55 @@ module predstereo_finaliser #(
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
-  reg  [2:0] step_q;       // division in flight: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
+  reg  [2:0] step_q;       // division whose quotient comes next: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
   reg        no_pixels_q;
   reg  [19:0] brightness_l_q, dark_share_l_q, brightness_r_q, dark_share_r_q;
 
+  localparam integer START_GAP = QUOTIENT_WIDTH + 1;  // clocks from one division's start to the next
+
   wire        div_done;
   wire [QUOTIENT_WIDTH-1:0] div_quotient;
-  wire        div_last_step_next;
-  // The divider samples a division's operands in its start clock: the
-  // first in the clock after `arm` (its dividend is ready then), each
-  // further one in the previous one's last step. div_start_q is that,
-  // computed a clock ahead (it steers ~180 flops in the divider).
-  reg         div_start_q;
-  wire        arm = start && !running_q;  // a frame starts the finaliser
+  // The divider samples a division's operands in its start clock, division
+  // k on lane k mod 2: division 0 two clocks after `arm` (its dividend is
+  // ready then), each further one START_GAP clocks after the one before.
+  // div_start_q is that, computed a clock ahead (each bit steers ~110
+  // flops in the divider).
+  reg  [1:0]  div_start_q;
+  reg         armed_q;                    // the clock after arm
+  reg  [3:0]  next_division_q;            // divisions started in this run
+  reg  [4:0]  gap_q;                      // clocks until the next start may be decided
+  wire        arm        = start && !running_q;  // a frame starts the finaliser
+  wire        issue_more = running_q && (gap_q == 5'd1) && !next_division_q[3];
 
   // A frame of rejected lines only has N = 0: every feature is then 0.
-  wire [QUOTIENT_WIDTH-1:0] result = no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
+  // Each quotient is registered with what it is for before it moves on:
+  // the lane multiplexer, the N = 0 test and the step decode in front of
+  // the squarer's and the features' clock enables did not fit a clock.
+  reg  [QUOTIENT_WIDTH-1:0] result_q;
+  reg  [2:0]                result_step_q;  // the division result_q is from
+  reg                       to_squarer_q, to_dark_l_q, to_dark_r_q;
+  always @(posedge clk) begin
+    result_q      <= no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;
+    result_step_q <= step_q;
+    if (rst) begin
+      to_squarer_q <= 1'b0;
+      to_dark_l_q  <= 1'b0;
+      to_dark_r_q  <= 1'b0;
+    end else begin
+      to_squarer_q <= div_done && (step_q[1:0] != 2'd0);
+      to_dark_l_q  <= div_done && (step_q == 3'd0);
+      to_dark_r_q  <= div_done && (step_q == 3'd4);
+    end
+  end
 
-  // The next division's dividend is built a division ahead, in a register,
-  // so that a start costs no logic: division 0 while idle, k + 1 while k
-  // runs (the divider samples it in its start clock). upcoming_q is that
-  // division, one-hot, so the choice is an AND-OR of eight sources (two
-  // LUT levels) instead of an increment and a mux.
+  // The next division's dividend is built a division ahead, in registers,
+  // so that a start costs no logic: division 0 while idle, k + 1 from k's
+  // start (the divider samples it in its start clock). upcoming_q is that
+  // division, one-hot, so the choice is an AND-OR of eight sources instead
+  // of an increment and a mux; its two LUT levels, after the 44-way
+  // fan-out of each upcoming_q bit, take a register each (pairs_q, then
+  // dividend_q): starts are 21 clocks apart, so the choice can take two.
   reg [7:0] upcoming_q;
   localparam integer PAD_MEAN = DIVIDEND_WIDTH - (PIXEL_WIDTH + 8) - 8;
   localparam integer PAD_DARK = DIVIDEND_WIDTH - PIXEL_WIDTH - 19;
@@ -71,16 +98,19 @@ module predstereo_finaliser #(
     dark_dividend = {DIVIDEND_WIDTH{pick}} & {{PAD_DARK{1'b0}}, dark, 19'd0};  // D * 2^19
   endfunction
 
-  reg [DIVIDEND_WIDTH-1:0] dividend_q;
+  reg [4*DIVIDEND_WIDTH-1:0] pairs_q;
+  reg [DIVIDEND_WIDTH-1:0]   dividend_q;
   always @(posedge clk) begin
-    dividend_q <= dark_dividend(dark_l, upcoming_q[0]) | mean_dividend(sum_l_red, upcoming_q[1]) |
-                  mean_dividend(sum_l_green, upcoming_q[2]) | mean_dividend(sum_l_blue, upcoming_q[3]) |
-                  dark_dividend(dark_r, upcoming_q[4]) | mean_dividend(sum_r_red, upcoming_q[5]) |
-                  mean_dividend(sum_r_green, upcoming_q[6]) | mean_dividend(sum_r_blue, upcoming_q[7]);
+    pairs_q    <= {dark_dividend(dark_r, upcoming_q[4]) | mean_dividend(sum_r_red, upcoming_q[5]),
+                   mean_dividend(sum_r_green, upcoming_q[6]) | mean_dividend(sum_r_blue, upcoming_q[7]),
+                   dark_dividend(dark_l, upcoming_q[0]) | mean_dividend(sum_l_red, upcoming_q[1]),
+                   mean_dividend(sum_l_green, upcoming_q[2]) | mean_dividend(sum_l_blue, upcoming_q[3])};
+    dividend_q <= pairs_q[0*DIVIDEND_WIDTH +: DIVIDEND_WIDTH] | pairs_q[1*DIVIDEND_WIDTH +: DIVIDEND_WIDTH] |
+                  pairs_q[2*DIVIDEND_WIDTH +: DIVIDEND_WIDTH] | pairs_q[3*DIVIDEND_WIDTH +: DIVIDEND_WIDTH];
   end
 
   // N = 0 in two register steps (N holds for the whole run, and the first
-  // quotient is 21 clocks away): a 24-bit zero test in one clock would be
+  // quotient is 42 clocks away): a 24-bit zero test in one clock would be
   // built as a carry chain.
   localparam integer GROUPS = (PIXEL_WIDTH + 3) / 4;
   wire [4*GROUPS-1:0] pixels_padded = {{(4*GROUPS-PIXEL_WIDTH){1'b0}}, pixels};
@@ -98,7 +128,6 @@ module predstereo_finaliser #(
       .clk            (clk),
       .rst            (rst),
       .start          (div_start_q),
-      .last_step_next (div_last_step_next),
       .dividend       (dividend_q),
       .divisor        (pixels),
       .done           (div_done),
@@ -110,7 +139,7 @@ module predstereo_finaliser #(
   wire [31:0] sq_square;
   reg  [2:0]  sq_step_q;   // which mean the squarer holds
   reg  [2:0]  wt_step_q;   // which square the weighting adds
-  wire        sq_start = div_done && (step_q[1:0] != 2'd0);
+  wire        sq_start = to_squarer_q;
 
   predstereo_squarer #(
       .MODE    (SQUARER),
@@ -119,7 +148,7 @@ module predstereo_finaliser #(
       .clk    (clk),
       .rst    (rst),
       .start  (sq_start),
-      .operand(result[15:0]),
+      .operand(result_q[15:0]),
       .done   (sq_done),
       .square (sq_square)
   );
@@ -142,21 +171,35 @@ module predstereo_finaliser #(
 
   always @(posedge clk) begin
     if (rst) begin
-      running_q   <= 1'b0;
-      div_start_q <= 1'b0;
-      step_q      <= 3'd0;
-      done_q      <= 1'b0;
-      upcoming_q  <= 8'd1;
+      running_q       <= 1'b0;
+      armed_q         <= 1'b0;
+      div_start_q     <= 2'b00;
+      next_division_q <= 4'd0;
+      gap_q           <= 5'd0;
+      step_q          <= 3'd0;
+      done_q          <= 1'b0;
+      upcoming_q      <= 8'd1;
     end else begin
       done_q      <= 1'b0;
-      div_start_q <= arm || (div_last_step_next && step_q != 3'd7);
-      if (arm) begin
-        running_q  <= 1'b1;
-        step_q     <= 3'd0;
-        upcoming_q <= 8'd2;
+      armed_q     <= arm;
+      // Division next_division_q goes to lane next_division_q[0].
+      div_start_q <= {issue_more && next_division_q[0], armed_q || (issue_more && !next_division_q[0])};
+      if (div_start_q != 2'b00) begin
+        gap_q           <= START_GAP[4:0] - 5'd1;
+        next_division_q <= next_division_q + 4'd1;
+        upcoming_q      <= {upcoming_q[6:0], upcoming_q[7]};  // after division 7 comes 0, as when idle
+      end else if (gap_q != 5'd0) begin
+        gap_q <= gap_q - 5'd1;
+      end
+      if (arm) running_q <= 1'b1;
+      // The counters restart from armed_q, a register, rather than from
+      // arm, two LUT levels after frame_acc's start: their first use is
+      // a start later (next_division_q) or a division later (step_q).
+      if (armed_q) begin
+        step_q          <= 3'd0;
+        next_division_q <= 4'd0;
       end else if (div_done && step_q != 3'd7) begin  // no division is in flight when a frame arms
-        step_q     <= step_q + 3'd1;
-        upcoming_q <= {upcoming_q[6:0], upcoming_q[7]};  // after division 7 comes 0, as when idle
+        step_q <= step_q + 3'd1;
       end
       if (wt_done && wt_step_q == 3'd7) begin
         running_q <= 1'b0;
@@ -166,10 +209,10 @@ module predstereo_finaliser #(
   end
 
   always @(posedge clk) begin
-    if (sq_start) sq_step_q <= step_q;
+    if (sq_start) sq_step_q <= result_step_q;
     if (sq_done)  wt_step_q <= sq_step_q;
-    if (div_done && step_q == 3'd0) dark_share_l_q <= result;
-    if (div_done && step_q == 3'd4) dark_share_r_q <= result;
+    if (to_dark_l_q) dark_share_l_q <= result_q;
+    if (to_dark_r_q) dark_share_r_q <= result_q;
     if (wt_done && wt_step_q == 3'd3) brightness_l_q <= weighted_sum[39:20];
     if (wt_done && wt_step_q == 3'd7) brightness_r_q <= weighted_sum[39:20];
   end

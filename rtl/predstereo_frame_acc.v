@@ -68,16 +68,19 @@ module predstereo_frame_acc #(
 
   always @(posedge clk) begin
     if (rst) begin
-      raw_q          <= {(PIXEL_WIDTH+1){1'b0}};
       raw_overflow_q <= 1'b0;
     end else if (line_valid) begin
-      if (line_last) begin
-        raw_q          <= {(PIXEL_WIDTH+1){1'b0}};
-        raw_overflow_q <= 1'b0;
-      end else begin
-        if (!raw_overflow_q) raw_q <= raw_next;
-        raw_overflow_q <= raw_overflow_q || too_many;
-      end
+      if (line_last) raw_overflow_q <= 1'b0;
+      else           raw_overflow_q <= raw_overflow_q || too_many;
+    end
+  end
+  // The clear is written as a reset under the flops' enable, which an ECP5
+  // flop has (its LSR is qualified by CE): no LUT between the carry chain
+  // and raw_q.
+  always @(posedge clk) begin
+    if (rst || (line_valid && (line_last || !raw_overflow_q))) begin
+      if (rst || line_last) raw_q <= {(PIXEL_WIDTH+1){1'b0}};
+      else                  raw_q <= raw_next;
     end
   end
 
@@ -158,13 +161,18 @@ module predstereo_frame_acc #(
 
   // free_q is the finaliser's state a clock late, and never optimistic: a
   // handover makes it 0 at once, and it turns 1 the clock after the
-  // finaliser drops busy. The late clock only delays a frame that waits.
-  // handover (ready_q && free_q) enables the 528 base and snapshot flops:
-  // it is a register of its own, computed from their next values.
+  // finaliser drops busy. handover enables the 528 base and snapshot
+  // flops: it is a register of its own, high in the first clock with a
+  // finished frame (ready_q) and free_q, computed a clock ahead from
+  // ready_next and free_q (free_q a clock old is safe: a handover makes
+  // it 0 from the next clock on, and only a handover makes the finaliser
+  // busy). free_next would be exact but brings the finaliser's busy, from
+  // across the die, two LUT levels before handover_q. The late clock only
+  // delays a frame that waits, by two clocks after the finaliser is done.
   reg  free_q, handover_q;
   wire free_next  = !finaliser_busy && !start_q && !handover_q;
   // A waiting frame keeps its flags (no line arrives then).
-  wire hold       = ready_q && !free_q;
+  wire hold       = ready_q && !handover_q;
   wire ready_next = hold ? 1'b1 : (gate_valid_q && gate_last_q);
   assign finaliser_free      = free_q;
   assign finaliser_free_next = free_next;
@@ -207,7 +215,7 @@ module predstereo_frame_acc #(
       start_q    <= handover_q;
       free_q     <= free_next;
       ready_q    <= ready_next;
-      handover_q <= ready_next && free_next;
+      handover_q <= ready_next && free_q && !handover_q;
       if (!hold) begin
         proto_q    <= (proto_q && !ready_q) || (gate_valid_q && gate_proto_q);
         overflow_q <= (overflow_q && !ready_q) || (gate_valid_q && gate_overflow_q);

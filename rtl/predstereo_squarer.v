@@ -6,7 +6,7 @@
 //   "SERIAL" shift-and-add, one operand bit a clock: one 32-bit adder, no
 //            multiplier and no table, and every clock holds a single carry
 //            chain. The finaliser needs a square only every division (21
-//            clocks), so the 18-clock latency costs nothing.
+//            clocks), so the 19-clock latency costs nothing.
 // The square is taken LATENCY clocks after the operand and holds until the
 // next start; starts must be at least LATENCY + 1 clocks apart.
 `default_nettype none
@@ -24,9 +24,9 @@ module predstereo_squarer #(
 );
 
   // Edges from the one that takes the operand to the one after which
-  // `square` is final: SERIAL's set-up, its 16 partial products and its
-  // addend register.
-  localparam integer LATENCY = 18;
+  // `square` is final: SERIAL's set-up, its 16 partial products, its
+  // addend register and the last carry between its halves.
+  localparam integer LATENCY = 19;
 
   reg [15:0]      operand_q;
   reg [LATENCY:0] phase_q;   // phase_q[p]: p clocks since the operand was taken
@@ -69,22 +69,39 @@ module predstereo_squarer #(
     end else begin : g_serial
       // Partial product k (operand bit k times operand << k) is formed in
       // clock k + 1 after the operand and added in clock k + 2.
+      // The sum is kept in two 16-bit halves, the low half's carry
+      // registered into the next clock's high half: two 16-bit chains
+      // instead of one 32-bit chain a clock, and one clock more at the
+      // end for the last carry (the addend is 0 by then).
       reg [15:0] bits_q;        // operand bits not yet used, next at bit 0
       reg [31:0] multiple_q;    // operand << k
       reg [31:0] addend_q;
+      reg [15:0] low_q, high_q;
+      reg        carry_q;       // the low half's carry, owed to the high half
+      wire [16:0] low_sum  = {1'b0, low_q} + {1'b0, addend_q[15:0]};
+      // The owed carry enters as the carry into an extra bottom bit (1 + 1
+      // carries, 1 + 0 does not), so the high half stays one chain.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [16:0] high_sum = {high_q, 1'b1} + {addend_q[31:16], carry_q};  // bit 0 only makes the carry
+      /* verilator lint_on UNUSEDSIGNAL */
       always @(posedge clk) begin
         if (phase_q[0]) begin
           bits_q     <= operand_q;
           multiple_q <= {16'd0, operand_q};
           addend_q   <= 32'd0;
-          square_q   <= 32'd0;
+          low_q      <= 16'd0;
+          high_q     <= 16'd0;
+          carry_q    <= 1'b0;
         end else begin
           bits_q     <= bits_q >> 1;
           multiple_q <= multiple_q << 1;
           addend_q   <= bits_q[0] ? multiple_q : 32'd0;
-          square_q   <= square_q + addend_q;
+          low_q      <= low_sum[15:0];
+          carry_q    <= low_sum[16];
+          high_q     <= high_sum[16:1];
         end
       end
+      always @(*) square_q = {high_q, low_q};  // the halves are the square's flops
     end
   endgenerate
 

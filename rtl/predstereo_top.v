@@ -68,12 +68,15 @@ module predstereo_top #(
   wire dp_tvalid = s_axis_tvalid && pass_q;
   assign s_axis_tready = drop_q || (pass_q && dp_tready);
   wire handshake = s_axis_tvalid && s_axis_tready;
+  // While discarding, pass_q is low, so a beat is taken exactly when drop_q
+  // takes it: the discard state needs no path from the datapath's tready.
+  wire dropped   = s_axis_tvalid && drop_q;
 
   wire enable_next, soft_reset_next;
   wire resetting_next = rst || soft_reset || soft_reset_next;  // block_reset_q or soft_reset next clock
   wire discard_next   = rst        ? 1'b0 :
                         soft_reset ? in_frame_q :
-                        (handshake && s_axis_tlast) ? 1'b0 : discard_q;
+                        (dropped && s_axis_tlast) ? 1'b0 : discard_q;
 
   always @(posedge clk) begin
     if (rst) begin

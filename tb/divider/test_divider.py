@@ -1,4 +1,4 @@
-"""predstereo_divider on random and edge operands against Python's integer division."""
+"""predstereo_divider (two lanes) on random and edge operands against Python's integer division."""
 
 from __future__ import annotations
 
@@ -40,16 +40,16 @@ async def quotients_match(dut: object) -> None:
     dut.start.value = 0
     await start_clock_and_reset(dut)
     # The operands count in the start clock only (they read 0 otherwise).
-    # Every other division starts in its predecessor's last step (the clock
-    # after last_step_next), as the finaliser starts them; the others leave
-    # a gap of two clocks.
-    last_step_nexts: set[int] = set()
+    # Divisions alternate between the two lanes. A lane's division takes
+    # 2 quotient_width clocks (a trial and a commit clock per step) and may
+    # be followed on that lane in its last commit: starts quotient_width
+    # apart do exactly that; the finaliser's quotient_width + 1 and a wider
+    # gap leave a lane idle for one clock or more.
     quotients: dict[int, int] = {}
 
     async def clock_until(when: int) -> None:
         while True:
             now = cycle()
-            assert int(dut.last_step_next.value) == (now in last_step_nexts), f"last_step_next wrong in clock {now}"
             assert int(dut.done.value) == (now in quotients), f"done wrong in clock {now}"
             if now in quotients:
                 assert int(dut.quotient.value) == quotients[now], \
@@ -64,14 +64,12 @@ async def quotients_match(dut: object) -> None:
     pairs = operand_pairs(rng, divisor_width, quotient_width)
     started = cycle()
     for index, (dividend, divisor) in enumerate(pairs):
-        last_step_nexts.add(started + quotient_width)
-        quotients[started + quotient_width + 2] = dividend // divisor
+        quotients[started + 2 * quotient_width + 1] = dividend // divisor
         dut.dividend.value, dut.divisor.value = dividend, divisor
-        dut.start.value = 1
-        gap = 0 if index % 2 == 0 else 2
-        started += quotient_width + 1 + gap
+        dut.start.value = 1 << (index % 2)
+        started += quotient_width + (0, 1, 3)[(index // 2) % 3]
         await clock_until(started)
-    await clock_until(started + 4)
+    await clock_until(started + 2 * quotient_width + 4)
     assert max(quotients) < cycle(), "the last division was not checked"
 
 

@@ -14,7 +14,7 @@ from predstereo.sim.runner import SIMULATORS
 from predstereo.squarer import lut_square
 from tb_support import run, with_product_table
 
-LATENCY = 18
+LATENCY = 19
 SPACING = LATENCY + 1  # a new start must wait for the last square
 
 

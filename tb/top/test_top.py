@@ -202,11 +202,11 @@ class SoftResetTest(TopTest):
 
 @pyuvm.test(timeout_time=2000, timeout_unit="ms")
 class ThroughputTest(TopTest):
-    """Frames longer than the finaliser's run (215+ beats) with a source that never idles: one beat every clock, across frames."""
+    """Frames longer than the finaliser's run (262+ beats) with a source that never idles: one beat every clock, across frames."""
 
     async def scenario(self) -> None:
         rng, _ = bench_rng(74)
-        streams = [pack_pair(*(random_image(rng, 50, 90 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
+        streams = [pack_pair(*(random_image(rng, 50, 110 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
         await FrameSeq("frames", streams).start(self.env.frame_seqr)
         handshakes = np.array(self.env.axis_driver.source.handshakes)
         assert self.env.axis_driver.source.stall_cycles == 0
@@ -220,7 +220,7 @@ class PassTimingTest(TopTest):
     and CONFIDENCE_PASS_LAG clocks before result_valid, and the window must see both trees (so a
     lag off by one clock cannot pass)."""
 
-    TOP_LATENCY = 232  # last beat to result_valid (docs/REGISTERS.md)
+    TOP_LATENCY = 254  # last beat to result_valid (docs/REGISTERS.md)
     SWEEP = range(-3, 3)
     ALWAYS_LEFT = (1 << 20) - 1  # root threshold: every B_L goes left; 0 sends any B_L > 0 right
 

@@ -42,12 +42,12 @@ from pyuvm import (
 )
 
 # Clocks from a result's valid edge R back to the edges its passes sample the
-# registers (rtl/predstereo_predictor.v: banks captured at s + 1 and s + 9,
-# valid at s + 18, and one more register in the top).
-SELECTION_PASS_LAG = 17
-CONFIDENCE_PASS_LAG = 9
+# registers (rtl/predstereo_predictor.v: banks captured at s + 1 and s + 10,
+# valid at s + 20, and one more register in the top).
+SELECTION_PASS_LAG = 19
+CONFIDENCE_PASS_LAG = 10
 # About the finaliser's run in clocks: shorter frames can make the stream wait (coverage bins only).
-FINALISER_BEATS = 200
+FINALISER_BEATS = 220
 
 
 class FrameItem(uvm_sequence_item):
