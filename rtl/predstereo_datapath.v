@@ -49,10 +49,7 @@ module predstereo_datapath #(
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
 
   // ---------------------------------------------------------------- input
-  // The count bits of beat_q are unused (the count copies below replace them).
-  /* verilator lint_off UNUSEDSIGNAL */
   reg  [1023:0] beat_q;
-  /* verilator lint_on UNUSEDSIGNAL */
   reg           beat_valid_q;
   reg           beat_last_q;
   reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
@@ -98,28 +95,7 @@ module predstereo_datapath #(
     beat_q <= s_axis_tdata;
   end
 
-  // The pixel counts in copies: one for the status checks, one per
-  // channel's slot mask (each of those drives 21 mask LUTs per image; one
-  // register could not reach all 63 and the checks). `keep` stops
-  // synthesis from merging the copies, which share their inputs; beat_q's
-  // own count bits are left unused, or synthesis would merge one copy
-  // into them.
-  localparam integer MASK_COPIES = 3;
-  reg [5*MASK_COPIES-1:0] mask_count_l_q, mask_count_r_q;
-  reg [4:0]               check_count_l_q, check_count_r_q;
-  genvar copy;
-  generate
-    for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_mask_count
-      (* keep *) always @(posedge clk) begin
-        mask_count_l_q[5*copy +: 5] <= s_axis_tdata[LINE_BITS-8 +: 5];
-        mask_count_r_q[5*copy +: 5] <= s_axis_tdata[2*LINE_BITS-8 +: 5];
-      end
-    end
-  endgenerate
-  (* keep *) always @(posedge clk) begin
-    check_count_l_q <= s_axis_tdata[LINE_BITS-8 +: 5];
-    check_count_r_q <= s_axis_tdata[2*LINE_BITS-8 +: 5];
-  end
+  localparam integer MASK_COPIES = 3;  // slot masks per image, one per channel
 
   // ---------------------------------------------------------- line decode
   // The status checks take a clock of their own (inside line_decode); the
@@ -133,10 +109,10 @@ module predstereo_datapath #(
       .MASK_COPIES    (MASK_COPIES)
   ) u_decode (
       .clk         (clk),
-      .status_l    ({beat_q[LINE_BITS-1 -: 3], check_count_l_q}),
-      .status_r    ({beat_q[2*LINE_BITS-1 -: 3], check_count_r_q}),
-      .mask_count_l(mask_count_l_q),
-      .mask_count_r(mask_count_r_q),
+      .status_l    (beat_q[LINE_BITS-1 -: 8]),
+      .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
+      .next_count_l(s_axis_tdata[LINE_BITS-8 +: 5]),
+      .next_count_r(s_axis_tdata[2*LINE_BITS-8 +: 5]),
       .last        (beat_last_q),
       .pixel_count (line_pixels),
       .slot_valid_l(slot_valid_l),
@@ -187,17 +163,21 @@ module predstereo_datapath #(
       .dark_count(r_dark)
   );
 
-  wire       tree_valid, tree_last, tree_proto_error;
+  // Whether a line adds pixels, decided here and carried beside the
+  // count: at the accumulators it would be two LUT levels after their
+  // carry chain.
+  wire       line_has_pixels = line_valid_q && (line_pixels != 5'd0);
+  wire       tree_valid, tree_has_pixels, tree_last, tree_proto_error;
   wire [4:0] tree_pixels;
 
   predstereo_delay #(
-      .WIDTH(8),
+      .WIDTH(9),
       .DEPTH(TREE_LATENCY)
   ) u_side (
       .clk     (clk),
       .rst     (rst),
-      .in_bits ({line_valid_q, line_last_q, line_proto_error, line_pixels}),
-      .out_bits({tree_valid, tree_last, tree_proto_error, tree_pixels})
+      .in_bits ({line_valid_q, line_has_pixels, line_last_q, line_proto_error, line_pixels}),
+      .out_bits({tree_valid, tree_has_pixels, tree_last, tree_proto_error, tree_pixels})
   );
 
   // --------------------------------------------------------- accumulators
@@ -215,6 +195,7 @@ module predstereo_datapath #(
       .clk                (clk),
       .rst                (rst),
       .line_valid         (tree_valid),
+      .line_has_pixels    (tree_has_pixels),
       .line_last          (tree_last),
       .line_proto_error   (tree_proto_error),
       .line_pixels        ({1'b0, tree_pixels}),

@@ -21,6 +21,7 @@ module predstereo_frame_acc #(
     input  wire                      rst,
     // One decoded line per clock when line_valid.
     input  wire                      line_valid,
+    input  wire                      line_has_pixels,   // line_valid and line_pixels != 0, a register upstream
     input  wire                      line_last,
     input  wire                      line_proto_error,
     input  wire [COUNT_WIDTH-1:0]    line_pixels,       // 0 for a rejected line
@@ -59,29 +60,28 @@ module predstereo_frame_acc #(
   // ---------------------------------------------------------- count stage
   // The raw count runs over every line of the frame, taken or not. A line
   // is taken while it keeps the count within range; the first one past it
-  // sets the frame's overflow, and it stops counting (the flag is sticky).
+  // sets the frame's overflow (sticky, so a raw count that goes on and
+  // wraps cannot clear it). The chain's top bit (past_top) goes straight
+  // into flop data inputs: everything else those flops need comes from
+  // registers, as their enables and synchronous set/reset, so no LUT sits
+  // behind the carry chain. The clears are written as a reset over the
+  // enable, the ECP5 flop's own (its LSR wins over CE); a reset under the
+  // enable would cost LUT levels in front of LSR.
+  // past_top can only rise on a line with pixels (raw_q's top bit was 0
+  // before it), so the flag's update need not look at line_has_pixels.
   reg  [PIXEL_WIDTH:0] raw_q;
   reg                  raw_overflow_q;
-  wire                 has_pixels = line_valid && (line_pixels != {COUNT_WIDTH{1'b0}});
-  wire [PIXEL_WIDTH:0] raw_next   = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
-  wire                 too_many   = has_pixels && (raw_overflow_q || raw_next[PIXEL_WIDTH]);
+  wire [PIXEL_WIDTH:0] raw_next  = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
+  wire                 past_top  = raw_next[PIXEL_WIDTH];
+  wire                 count_end = rst || (line_valid && line_last);
 
   always @(posedge clk) begin
-    if (rst) begin
-      raw_overflow_q <= 1'b0;
-    end else if (line_valid) begin
-      if (line_last) raw_overflow_q <= 1'b0;
-      else           raw_overflow_q <= raw_overflow_q || too_many;
-    end
+    if (count_end)       raw_q <= {(PIXEL_WIDTH+1){1'b0}};
+    else if (line_valid) raw_q <= raw_next;
   end
-  // The clear is written as a reset under the flops' enable, which an ECP5
-  // flop has (its LSR is qualified by CE): no LUT between the carry chain
-  // and raw_q.
   always @(posedge clk) begin
-    if (rst || (line_valid && (line_last || !raw_overflow_q))) begin
-      if (rst || line_last) raw_q <= {(PIXEL_WIDTH+1){1'b0}};
-      else                  raw_q <= raw_next;
-    end
+    if (count_end)                            raw_overflow_q <= 1'b0;
+    else if (line_valid && !raw_overflow_q)   raw_overflow_q <= past_top;
   end
 
   function [SUM_WIDTH-1:0] widen_sum(input [LINE_WIDTH-1:0] value);
@@ -99,7 +99,6 @@ module predstereo_frame_acc #(
       widen_count(line_pixels)};
 
   // Fields of the packed word, low to high (see TOTAL_WIDTH).
-  localparam integer FIELDS = 9;
   function integer field_lsb(input integer f);
     field_lsb = (f == 0) ? 0 :
                 (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
@@ -109,27 +108,37 @@ module predstereo_frame_acc #(
     field_width = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
   endfunction
 
-  reg                   taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q, taken_q;
+  localparam integer FIELDS      = 9;
+  localparam integer SKIP_COPIES = 3;  // copies of the skip decision, each for three fields' addends
+  reg                   taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q;
+  // A line is skipped (adds nothing) unless it has pixels and stays in
+  // range. Kept in copies (`keep`: synthesis would merge them back into
+  // one flop driving all 264 addend bits); reset skips.
+  (* keep *) reg [SKIP_COPIES-1:0] skip_q;
   reg [TOTAL_WIDTH-1:0] line_word_q;
   always @(posedge clk) begin
-    if (rst) begin
-      taken_valid_q <= 1'b0;
-      taken_q       <= 1'b0;
-    end else begin
-      taken_valid_q <= line_valid;
-      taken_q       <= has_pixels && !too_many;
-    end
+    if (rst) taken_valid_q <= 1'b0;
+    else     taken_valid_q <= line_valid;
   end
   always @(posedge clk) begin
-    taken_last_q     <= line_last;
-    taken_proto_q    <= line_proto_error;
-    taken_overflow_q <= too_many;
-    line_word_q      <= line_in;
+    if (rst || !line_has_pixels || raw_overflow_q) skip_q <= {SKIP_COPIES{1'b1}};
+    else                                           skip_q <= {SKIP_COPIES{past_top}};
+  end
+  // A line with pixels past the range flags the frame; lines after the
+  // first such one need not, the frame's flag being the OR of its lines'.
+  always @(posedge clk) begin
+    if (!line_has_pixels) taken_overflow_q <= 1'b0;
+    else                  taken_overflow_q <= past_top;
+  end
+  always @(posedge clk) begin
+    taken_last_q  <= line_last;
+    taken_proto_q <= line_proto_error;
+    line_word_q   <= line_in;
   end
 
   // ----------------------------------------------------------- gate stage
-  // taken_q ends the count stage's carry chain; only here, a clock later,
-  // does it fan out to the 264 addend bits.
+  // skip_q ends the count stage's carry chain; only here, a clock later,
+  // do its copies fan out to the 264 addend bits.
   reg [TOTAL_WIDTH-1:0] addend_q;
   reg                   gate_valid_q, gate_last_q, gate_proto_q, gate_overflow_q;
   always @(posedge clk) begin
@@ -184,7 +193,8 @@ module predstereo_frame_acc #(
       localparam integer LSB   = field_lsb(f);
       localparam integer WIDTH = field_width(f);
       always @(posedge clk) begin
-        addend_q[LSB +: WIDTH] <= taken_q ? line_word_q[LSB +: WIDTH] : {WIDTH{1'b0}};
+        if (skip_q[f % SKIP_COPIES]) addend_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+        else                         addend_q[LSB +: WIDTH] <= line_word_q[LSB +: WIDTH];
       end
       // Field-wise: no field carries into the next.
       always @(posedge clk) begin

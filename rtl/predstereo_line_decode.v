@@ -17,8 +17,8 @@ module predstereo_line_decode #(
     input  wire                                   clk,
     input  wire [7:0]                             status_l,
     input  wire [7:0]                             status_r,
-    input  wire [5*MASK_COPIES-1:0]               mask_count_l,  // status_l[4:0] again, in copies
-    input  wire [5*MASK_COPIES-1:0]               mask_count_r,  // status_r[4:0] again, in copies
+    input  wire [4:0]                             next_count_l,  // status_l[4:0] of the next beat, a clock early
+    input  wire [4:0]                             next_count_r,  // status_r[4:0] of the next beat, a clock early
     input  wire                                   last,
     output wire [4:0]                             pixel_count,
     output wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l,  // slots below the left count, per copy
@@ -60,23 +60,52 @@ module predstereo_line_decode #(
   assign pixel_count = count_ok ? count_q : 5'd0;
   assign proto_error = !(count_ok && eof_ok_q);
 
-  // Each image's slot mask follows its own count, one 5-input LUT a slot:
-  // a line whose counts are bad carries pixel_count 0 and is never
+  // Slot s of a mask is (count > s). With count = 8h + l and s = 8k + j
+  // that is h > k, or h == k and l > j. The count is split into those
+  // terms a clock early, from the next beat's count, so each mask bit is one
+  // 3-input LUT on registers that each drive at most 8 of them: the plain
+  // 5-input compare put 21 LUTs on every count bit, and synthesis chained
+  // them. A line whose counts are bad carries pixel_count 0 and is never
   // accumulated, so what its masks say does not matter. Each mask is built
-  // in copies, one per channel, each from its own copy of the count: one
-  // mask bit gating all 25 bits of a pixel, or one count bit driving all 42
-  // mask LUTs, could not reach them within a clock.
+  // in copies, one per channel, each from its own registered terms: one mask
+  // bit gating all 25 bits of a pixel could not reach them within a clock.
+  localparam integer OCTETS    = (PIXELS_PER_LINE + 7) / 8;  // groups of 8 slots (h takes 0..3)
+  localparam integer TERM_BITS = 2 * OCTETS + 7;               // h > k, h == k per octet; l > j for j < 7
+
+  function [TERM_BITS-1:0] count_terms(input [4:0] count);
+    integer k, j;
+    begin
+      for (k = 0; k < OCTETS; k = k + 1) begin
+        count_terms[k]          = {30'd0, count[4:3]} > k;
+        count_terms[OCTETS + k] = {30'd0, count[4:3]} == k;
+      end
+      for (j = 0; j < 7; j = j + 1) count_terms[2 * OCTETS + j] = {29'd0, count[2:0]} > j;
+    end
+  endfunction
+
+  function slot_covered(input [TERM_BITS-1:0] terms, input integer slot);
+    begin
+      if (slot % 8 == 7) slot_covered = terms[slot / 8];
+      else slot_covered = terms[slot / 8] || (terms[OCTETS + slot / 8] && terms[2 * OCTETS + slot % 8]);
+    end
+  endfunction
+
   reg [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
   genvar slot, copy;
   generate
     for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_copy
-      wire [4:0] copy_count_l = mask_count_l[5*copy +: 5];
-      wire [4:0] copy_count_r = mask_count_r[5*copy +: 5];
+      // `keep`: the copies share their inputs, and merging them is the
+      // fan-out this split exists to avoid.
+      (* keep *) reg [TERM_BITS-1:0] terms_l_q;
+      (* keep *) reg [TERM_BITS-1:0] terms_r_q;
+      always @(posedge clk) begin
+        terms_l_q <= count_terms(next_count_l);
+        terms_r_q <= count_terms(next_count_r);
+      end
       for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
-        localparam [31:0] COVERS = count_mask(slot + 1, 31);  // counts that include this slot
         always @(posedge clk) begin
-          slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= COVERS[copy_count_l];
-          slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= COVERS[copy_count_r];
+          slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_l_q, slot);
+          slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_r_q, slot);
         end
       end
     end

@@ -67,6 +67,9 @@ module predstereo_regs #(
   reg [7:0]  conf_leaf_q [0:31];
 
   reg        enable_q, irq_enable_q, soft_reset_q;
+  // soft_reset_q resets every register here; the top's stream gating has
+  // its own copy, or that wide net would sit in front of its gating logic.
+  (* keep *) reg soft_reset_out_q;
   reg        ready_q, proto_q, overflow_q;
   reg [7:0]  conf_min_q;
   reg [31:0] frame_count_q;
@@ -110,13 +113,15 @@ module predstereo_regs #(
 
   always @(posedge clk) begin
     if (rst) begin
-      enable_q     <= 1'b1;
-      irq_enable_q <= 1'b0;
-      soft_reset_q <= 1'b0;
-      conf_min_q   <= 8'd50;
+      enable_q         <= 1'b1;
+      irq_enable_q     <= 1'b0;
+      soft_reset_q     <= 1'b0;
+      soft_reset_out_q <= 1'b0;
+      conf_min_q       <= 8'd50;
     end else begin
-      soft_reset_q <= soft_reset_next;
-      enable_q     <= enable_next;
+      soft_reset_q     <= soft_reset_next;
+      soft_reset_out_q <= soft_reset_next;
+      enable_q         <= enable_next;
       if (ctrl_write) irq_enable_q <= pwdata[1];
       if (write && in_regs && word == 10'd4) conf_min_q <= pwdata[7:0];
     end
@@ -207,7 +212,7 @@ module predstereo_regs #(
   end
 
   assign irq        = ready_q && irq_enable_q;
-  assign soft_reset = soft_reset_q;
+  assign soft_reset = soft_reset_out_q;
   assign conf_min   = conf_min_q;
 
 endmodule

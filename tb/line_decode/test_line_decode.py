@@ -1,6 +1,7 @@
 """predstereo_line_decode: every pair of status bytes' counts and EOF bits, with and without tlast,
-one status a clock, each checked the clock after; each copy of each slot mask from its own copy of
-the count (the copies get different counts, so a crossed copy shows)."""
+one status a clock, each checked the clock after; every copy of each slot mask from the count that
+reached next_count a clock before its status (row i + 1 is driven beside row i's status, so a mask
+a clock early or late shows)."""
 
 from __future__ import annotations
 
@@ -34,19 +35,22 @@ async def every_status_combination(dut: object) -> None:
     stream = Stream(beats, last.astype(bool))
     pixels, proto = line_checks(stream)
     await start_clock_and_reset(dut)
+    # The masks' count terms register a clock before the status: row 0's count goes in first.
+    dut.next_count_l.value = int(count_l[0])
+    dut.next_count_r.value = int(count_r[0])
+    await FallingEdge(dut.clk)
     for i in range(len(stream)):
         dut.status_l.value = int(beats[i, STATUS_BYTE])
         dut.status_r.value = int(beats[i, LINE_BYTES + STATUS_BYTE])
-        # Copy c of the counts takes row i + 7c: a copy wired to the wrong mask gives a wrong mask.
-        rows = [(i + 7 * c) % len(stream) for c in range(MASK_COPIES)]
-        dut.mask_count_l.value = sum(int(count_l[r]) << (5 * c) for c, r in enumerate(rows))
-        dut.mask_count_r.value = sum(int(count_r[r]) << (5 * c) for c, r in enumerate(rows))
+        following = (i + 1) % len(stream)
+        dut.next_count_l.value = int(count_l[following])
+        dut.next_count_r.value = int(count_r[following])
         dut.last.value = int(last[i])
         await FallingEdge(dut.clk)
         assert int(dut.pixel_count.value) == pixels[i], f"status {beats[i, STATUS_BYTE]:#x}/{beats[i, 127]:#x}"
         assert int(dut.proto_error.value) == int(proto[i])
-        want_l = sum(mask_of(int(count_l[r])) << (PIXELS_PER_LINE * c) for c, r in enumerate(rows))
-        want_r = sum(mask_of(int(count_r[r])) << (PIXELS_PER_LINE * c) for c, r in enumerate(rows))
+        want_l = sum(mask_of(int(count_l[i])) << (PIXELS_PER_LINE * c) for c in range(MASK_COPIES))
+        want_r = sum(mask_of(int(count_r[i])) << (PIXELS_PER_LINE * c) for c in range(MASK_COPIES))
         assert int(dut.slot_valid_l.value) == want_l, f"left masks, row {i}"
         assert int(dut.slot_valid_r.value) == want_r, f"right masks, row {i}"
 
