@@ -77,6 +77,12 @@ module predstereo_top #(
   wire discard_next   = rst        ? 1'b0 :
                         soft_reset ? in_frame_q :
                         (dropped && s_axis_tlast) ? 1'b0 : discard_q;
+  // pass_q and drop_q are 0 while resetting, so for them discard_next
+  // reduces to its last branch: each is then two 4-input halves (from
+  // registers and the stream, and from the reset and enable terms) rather
+  // than a chain through discard_next's multiplexers.
+  wire discard_kept   = discard_q && !(dropped && s_axis_tlast);
+  wire run_next       = enable_next && !resetting_next;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -85,8 +91,8 @@ module predstereo_top #(
       in_frame_q <= !s_axis_tlast;
     end
     discard_q <= discard_next;
-    pass_q    <= enable_next && !discard_next && !resetting_next;
-    drop_q    <= discard_next && !resetting_next;
+    pass_q    <= run_next && !discard_kept;
+    drop_q    <= discard_kept && !resetting_next;
   end
 
   // ------------------------------------------------------------ features
