@@ -7,7 +7,7 @@
 // and sum stages) -> snapshot -> finaliser. The stream runs at one beat per
 // clock; tready falls only when a finished frame would have to wait for a
 // finaliser still busy with the frame before (a frame shorter than the
-// finaliser's run of about 200 clocks).
+// finaliser's run of about 220 clocks).
 `default_nettype none
 
 module predstereo_datapath #(
