@@ -74,14 +74,15 @@ module predstereo_top #(
 
   wire enable_next, soft_reset_next;
   wire resetting_next = rst || soft_reset || soft_reset_next;  // block_reset_q or soft_reset next clock
+  // Outside a reset the discard state holds until the cut frame's tlast
+  // is dropped. pass_q and drop_q are 0 while resetting, so they read
+  // that branch alone: each is then two 4-input halves (from registers and
+  // the stream, and from the reset and enable terms) rather than a chain
+  // through discard_next's multiplexers.
+  wire discard_kept   = discard_q && !(dropped && s_axis_tlast);
   wire discard_next   = rst        ? 1'b0 :
                         soft_reset ? in_frame_q :
-                        (dropped && s_axis_tlast) ? 1'b0 : discard_q;
-  // pass_q and drop_q are 0 while resetting, so for them discard_next
-  // reduces to its last branch: each is then two 4-input halves (from
-  // registers and the stream, and from the reset and enable terms) rather
-  // than a chain through discard_next's multiplexers.
-  wire discard_kept   = discard_q && !(dropped && s_axis_tlast);
+                        discard_kept;
   wire run_next       = enable_next && !resetting_next;
 
   always @(posedge clk) begin
