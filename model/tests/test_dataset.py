@@ -12,7 +12,7 @@ from predstereo.dataset.algorithms import Precomputed, Sgbm, make_algorithm
 from predstereo.dataset.augment import GROUPS, augment
 from predstereo.dataset.disparity_io import read_disparity, write_kitti_png, write_pfm
 from predstereo.dataset.metrics import fill_background, three_pixel_error
-from predstereo.dataset.sources import bases_for, kitti_bases, middlebury_bases
+from predstereo.dataset.sources import SCENES_DIR, bases_for, default_bases, kitti_bases, middlebury_bases
 from predstereo.errors import InputError
 
 
@@ -115,6 +115,37 @@ def test_kitti_and_middlebury_layouts(tmp_path: Path) -> None:
         bases_for("nowhere:/x")
 
 
+def test_default_source_is_every_shipped_scene_with_its_attribution() -> None:
+    bases = default_bases()
+    shipped = sorted(p.name.removesuffix("_10.png") for p in (SCENES_DIR / "training" / "image_2").glob("*_10.png"))
+    assert len(shipped) == 11
+    scenes = [b.scene for b in bases]
+    assert sorted(set(scenes)) == sorted(["motorcycle", *shipped])
+    assert all(scenes.count(s) == 2 for s in set(scenes)), "two base pairs a scene"
+    for base in bases:
+        h, w = base.left.shape[:2]
+        assert base.name.startswith(base.scene + "_s") and base.right.shape == base.left.shape and base.truth.shape == (h, w)
+        assert w * h <= 120_000 * 1.01
+        known = base.truth[np.isfinite(base.truth)]
+        assert known.size > 0.1 * w * h and known.max() < 192, base.name  # inside PSMNet's disparity range
+    readme = (SCENES_DIR / "README.md").read_text()
+    for words in ("CC BY-NC-SA 3.0", "Geiger", "Menze", "Scharstein", "Hirschmüller"):
+        assert words in readme, words
+    assert (SCENES_DIR / "manifest.json").is_file()
+
+
+def test_scaled_ground_truth_follows_the_image() -> None:
+    """Halving a scene halves its disparities: a warp of the right view by the scaled truth still matches the left."""
+    (kitti,) = [b for b in default_bases() if b.name.startswith("kitti2015-000000_s05")]
+    rows, cols = np.nonzero(np.isfinite(kitti.truth))
+    src = np.round(cols - kitti.truth[rows, cols]).astype(int)
+    ok = src >= 0
+    grey_l, grey_r = (cv2.cvtColor(im, cv2.COLOR_RGB2GRAY).astype(int) for im in (kitti.left, kitti.right))
+    warped = np.median(np.abs(grey_l[rows[ok], cols[ok]] - grey_r[rows[ok], src[ok]]))
+    unwarped = np.median(np.abs(grey_l[rows[ok], cols[ok]] - grey_r[rows[ok], cols[ok]]))
+    assert warped < 0.5 * unwarped, (warped, unwarped)
+
+
 def test_sgbm_finds_a_known_shift_and_precomputed_maps(tmp_path: Path) -> None:
     rng = np.random.default_rng(5)
     texture = cv2.GaussianBlur(rng.integers(0, 256, (80, 200, 3), dtype=np.uint8), (3, 3), 0)
@@ -154,3 +185,4 @@ def test_dataset_cli_with_precomputed_maps(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stderr
     rows = out.read_text().splitlines()
     assert len(rows) == 3 and rows[1].split(",")[rows[0].split(",").index("err_a")] == "0.0"
+    assert [r.split(",")[rows[0].split(",").index("scene")] for r in rows[1:]] == ["000000", "000001"]

@@ -29,15 +29,16 @@ def test_psmnet_weights_are_really_in_use() -> None:
 def test_rebuilding_rows_matches_the_committed_table(tmp_path: Path) -> None:
     from predstereo.dataset.algorithms import Psmnet
     from predstereo.dataset.build import DisparityCache, label_row, plan_samples, read_csv
-    from predstereo.dataset.sources import default_bases
+    from predstereo.dataset.sources import DEFAULT_SEEDS, default_bases
 
     committed = {row["sample"]: row for row in read_csv(REPO_ROOT / "data" / "default.csv")}
-    plans = plan_samples(default_bases(), 5)
+    plans = plan_samples(default_bases(), DEFAULT_SEEDS["default"])
+    assert [p.name for p in plans] == list(committed), "the committed table is the default plan, in order"
     cache = DisparityCache(tmp_path)
     for plan in (plans[0], plans[37], plans[-1]):
         row = label_row(plan, Psmnet(), Sgbm(), cache)
         want = committed[plan.name]
-        for key in ("B_L", "K_L", "B_R", "K_R", "N", "label"):
+        for key in ("scene", "base", "B_L", "K_L", "B_R", "K_R", "N", "label"):
             assert str(row[key]) == want[key], key
         for key in ("err_a", "err_b", "confidence"):
             assert row[key] == pytest.approx(float(want[key]), abs=0.05), key

@@ -1,4 +1,5 @@
-"""Training reproduces the shipped trees; the experiments produce the paper's tables from the committed data."""
+"""Training reproduces the shipped trees; the experiments produce the paper's tables from the committed data,
+on held-out scenes, with nothing of a test scene in its training folds."""
 
 from __future__ import annotations
 
@@ -9,8 +10,10 @@ import numpy as np
 import pytest
 from cli_run import predstereo
 from predstereo.paths import INIT_DIR, REPO_ROOT
-from predstereo.training.evaluate import BASELINE_M, FOCAL_PX, SCHEMES, safety_buffer
-from predstereo.training.table import load_table
+from predstereo.training import evaluate as evaluation
+from predstereo.training.evaluate import BASELINE_M, FOCAL_PX, SCHEMES, held_out_predictions, safety_buffer
+from predstereo.training.fit import fit_selection
+from predstereo.training.table import Table, load_table
 from predstereo.training.train import train
 from predstereo.treefiles import FILES, MANIFEST
 
@@ -20,8 +23,11 @@ TABLE = REPO_ROOT / "data" / "default.csv"
 
 def test_committed_table_is_large_enough() -> None:
     table = load_table(TABLE)
-    assert len(table.names) >= 200
+    assert len(table.names) >= 500
     assert set(table.group_names) == {"clean", "cloud", "rain", "fog", "snow", "frost", "dropout", "night"}
+    assert len(table.scene_names) == 12 and "motorcycle" in table.scene_names
+    for scene in table.scene_names:
+        assert set(table.groups[table.scenes == scene].tolist()) == set(table.group_names), f"{scene} lacks a group"
     assert np.array_equal(table.label, (table.err_b < table.err_a).astype(int))
     assert np.allclose(table.confidence, 100 - np.minimum(table.err_a, table.err_b), atol=1e-3)
 
@@ -30,7 +36,7 @@ def test_make_train_reproduces_the_shipped_trees_byte_for_byte(tmp_path: Path) -
     manifest = train(TABLE, tmp_path)
     for name in (*FILES, MANIFEST):
         assert (tmp_path / name).read_bytes() == (INIT_DIR / name).read_bytes(), f"{name} differs from rtl/init"
-    assert manifest["hyper_parameters"]["chosen_by"].startswith("leave-one-group-out")
+    assert manifest["hyper_parameters"]["chosen_by"].startswith("leave-one-scene-out")
 
 
 @pytest.fixture(scope="module")
@@ -57,8 +63,101 @@ def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path]) -> None
         assert all(result["table6"][s][group] >= perfect - 1e-9 for s in SCHEMES)
     for key in ("selection_accuracy", "crucial_accuracy", "confidence_mae"):
         assert isinstance(result[key], float)
-    for name in ("evaluation.md", "table3.png", "table6.png", "safety_buffer.png", "feature_use.png", "selection_tree.png"):
+    assert set(result["table6_unseen_weather"]) == set(SCHEMES)
+    assert result["scenes"] == len(table.scene_names)
+    assert all("held_out_scenes" in row for row in result["table3"].values())
+    assert {"precision", "recall"} <= set(result["low_conf"])
+    assert [c["held_out"] for c in result["hyper_parameters"]["held_out_scenes"]] == table.scene_names
+    for name in ("evaluation.md", "table3.png", "table6.png", "table6_unseen_weather.png", "confidence.png", "low_conf.png",
+                 "safety_buffer.png", "feature_use.png", "selection_tree.png"):
         assert (out / name).stat().st_size > 1000, name
+
+
+def test_committed_reports_are_what_make_report_produces(report: tuple[dict, Path]) -> None:
+    result, _ = report
+    committed = json.loads((REPO_ROOT / "reports" / "evaluation.json").read_text())
+    for view in ("table6", "table6_unseen_weather"):
+        for scheme in SCHEMES:
+            assert committed[view][scheme] == pytest.approx(result[view][scheme]), (view, scheme)
+    for key in ("selection_accuracy", "crucial_accuracy", "confidence_mae", "samples", "scenes"):
+        assert committed[key] == pytest.approx(result[key]), key
+    assert committed["low_conf"] == pytest.approx(result["low_conf"])
+
+
+def synthetic_table(rng: np.random.Generator, scenes: int, per_scene: int, label_of: object) -> Table:
+    """Frames of `scenes` scenes, near copies of each other within a scene (as crops and weathers of one view are):
+    B_L, B_R and K_R are the scene's own values plus a little noise, K_L is drawn afresh for every frame.
+    The label is `label_of(scene, row)`; the frame's gap between the two algorithms is random."""
+    names, groups, scene_col, x, err_a, err_b = [], [], [], [], [], []
+    group_names = ("clean", "fog", "night")
+    for s in range(scenes):
+        fingerprint = rng.integers(0, 100_000, 4)
+        for k in range(per_scene):
+            row = fingerprint + rng.integers(0, 50, 4)
+            row[1] = rng.integers(0, 1000)
+            label = int(label_of(s, row))  # type: ignore[operator]
+            gap = rng.uniform(1, 20)
+            names.append(f"s{s}_{k}")
+            groups.append(group_names[k % 3])
+            scene_col.append(f"scene{s:02d}")
+            x.append(row)
+            err_a.append(10 + gap * label)
+            err_b.append(10 + gap * (1 - label))
+    x_arr = np.array(x, np.int64)
+    err_a_arr, err_b_arr = np.array(err_a), np.array(err_b)
+    label_arr = (err_b_arr < err_a_arr).astype(np.int64)
+    return Table(names, np.array(groups), np.array(scene_col), x_arr, x_arr.astype(float), err_a_arr, err_b_arr, label_arr,
+                 100 - np.minimum(err_a_arr, err_b_arr), "synthetic")
+
+
+def test_held_out_scenes_leave_nothing_of_the_test_scene_in_training(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each scene's label is a coin flip of its own, so a leak would score far above chance and an honest
+    protocol cannot; and every hyper-parameter search sees only the training scenes."""
+    rng = np.random.default_rng(7)
+    coins = rng.integers(0, 2, 12)
+    table = synthetic_table(rng, 12, 6, lambda s, row: coins[s])
+    seen: list[set[str]] = []
+    choose = evaluation.choose_selection
+
+    def recording_choose(train: Table, features: str = "x") -> tuple[dict, float]:
+        seen.append(set(train.scenes.tolist()))
+        return choose(train, features)
+
+    monkeypatch.setattr(evaluation, "choose_selection", recording_choose)
+    held_out = held_out_predictions(table, "scene", workers=1)  # in this process, where the recorder is
+    fold_scenes = [c["held_out"] for c in held_out.chosen]
+    assert fold_scenes == table.scene_names
+    assert len(seen) == 2 * len(fold_scenes)  # PredStereo's and PredictAll's search in every fold
+    for index, scene in enumerate(fold_scenes):
+        assert scene not in seen[2 * index] and scene not in seen[2 * index + 1]
+    in_sample = fit_selection(table, {"max_depth": 5, "weighting": "none"}).predict(table.x)
+    assert (in_sample == table.label).mean() == 1.0  # the features do tell scenes apart
+    accuracy = (held_out.predstereo_label == table.label).mean()
+    assert accuracy < 0.75, f"held-out accuracy {accuracy:.2f} on coin-flip scenes: something leaks"
+
+
+def test_held_out_scenes_find_a_rule_shared_by_the_scenes() -> None:
+    rng = np.random.default_rng(8)
+    table = synthetic_table(rng, 5, 24, lambda s, row: row[1] > 500)
+    held_out = held_out_predictions(table, "scene")
+    assert (held_out.predstereo_label == table.label).mean() > 0.85
+
+
+def test_gap_weights_win_the_frames_that_matter() -> None:
+    """Many frames where A wins by a hair, a few where B wins by far, and no feature to tell them apart:
+    counting frames picks A, weighting by the gap picks B, and B is the lower mean error."""
+    n_small, n_large = 40, 10
+    x = np.tile(np.array([[100, 5, 100, 5]], np.int64), (n_small + n_large, 1))
+    err_a = np.concatenate([np.full(n_small, 10.0), np.full(n_large, 40.0)])
+    err_b = np.concatenate([np.full(n_small, 10.5), np.full(n_large, 12.0)])
+    label = (err_b < err_a).astype(np.int64)
+    n = len(label)
+    table = Table([str(i) for i in range(n)], np.array(["clean"] * n), np.array(["s"] * n), x, x.astype(float), err_a, err_b, label,
+                  100 - np.minimum(err_a, err_b), "synthetic")
+    by_count = fit_selection(table, {"max_depth": 1, "weighting": "none"}).predict(x)
+    by_gap = fit_selection(table, {"max_depth": 1, "weighting": "gap"}).predict(x)
+    assert set(by_count.tolist()) == {0} and set(by_gap.tolist()) == {1}
+    assert table.chosen_error(by_gap).mean() < table.chosen_error(by_count).mean()
 
 
 def test_safety_buffer_formula_matches_the_papers_example() -> None:
@@ -77,7 +176,14 @@ def test_train_and_evaluate_refuse_bad_tables(tmp_path: Path) -> None:
     lines = TABLE.read_text().splitlines()
     one_group.write_text("\n".join([lines[0], *[line for line in lines[1:] if ",clean," in line]]) + "\n")
     done = predstereo("evaluate", "--table", str(one_group), "--out", str(tmp_path / "r"))
-    assert done.returncode == 2 and "at least two groups" in done.stderr
+    assert done.returncode == 2 and "at least two augmentation groups" in done.stderr
+    two_scenes = tmp_path / "two.csv"
+    header = lines[0].split(",")
+    scene = header.index("scene")
+    keep = sorted({line.split(",")[scene] for line in lines[1:]})[:2]
+    two_scenes.write_text("\n".join([lines[0], *[line for line in lines[1:] if line.split(",")[scene] in keep]]) + "\n")
+    done = predstereo("evaluate", "--table", str(two_scenes), "--out", str(tmp_path / "r"))
+    assert done.returncode == 2 and "at least three scenes" in done.stderr and "Traceback" not in done.stderr
     broken = tmp_path / "broken.csv"
     broken.write_text("sample,group\nx,clean\n")
     done = predstereo("train", "--table", str(broken), "--out", str(tmp_path / "t"))

@@ -24,7 +24,7 @@ from .sources import BasePair
 
 SEVERITIES = (1, 2, 3, 4, 5)
 COLUMNS = (
-    "sample", "group", "seed", "severity", "base", "width", "height", "B_L", "K_L", "B_R", "K_R", "N",
+    "sample", "group", "seed", "severity", "scene", "base", "width", "height", "B_L", "K_L", "B_R", "K_R", "N",
     "brightness_L", "dark_pct_L", "brightness_R", "dark_pct_R", "err_a", "err_b", "density_a", "density_b",
     "label", "confidence", "contrast_L", "contrast_R", "homogeneity_L", "homogeneity_R", "ssim", "params",
 )
@@ -43,14 +43,18 @@ class Plan:
 
 
 def plan_samples(bases: list[BasePair], seeds_per_group: int, first_seed: int = 1000) -> list[Plan]:
-    """Every base once clean, and `seeds_per_group` seeds of every other group (severities cycling 1..5)."""
+    """Every base once clean, and `seeds_per_group` seeds of every other group.
+
+    Severities cycle 1..5 across the bases as well as the seeds, so that with
+    fewer than five seeds a group still meets every severity in the table.
+    """
     plans = []
     seed = first_seed
-    for base in bases:
+    for index, base in enumerate(bases):
         plans.append(Plan(base, "clean", 0, 0))
         for group in GROUPS[1:]:
             for k in range(seeds_per_group):
-                plans.append(Plan(base, group, SEVERITIES[k % len(SEVERITIES)], seed))
+                plans.append(Plan(base, group, SEVERITIES[(index * seeds_per_group + k) % len(SEVERITIES)], seed))
                 seed += 1
     return plans
 
@@ -84,7 +88,8 @@ def label_row(plan: Plan, algo_a: Algorithm, algo_b: Algorithm, cache: Disparity
     ref_l, ref_r = float_features(pair.left), float_features(pair.right)
     label = int(score_b.error < score_a.error)  # ties go to A
     row = {
-        "sample": plan.name, "group": plan.group, "seed": plan.seed, "severity": plan.severity, "base": plan.base.name,
+        "sample": plan.name, "group": plan.group, "seed": plan.seed, "severity": plan.severity,
+        "scene": plan.base.scene or plan.base.name, "base": plan.base.name,
         "width": pair.left.shape[1], "height": pair.left.shape[0],
         "B_L": feats.B_L, "K_L": feats.K_L, "B_R": feats.B_R, "K_R": feats.K_R, "N": feats.N,
         "brightness_L": round(ref_l.brightness, 4), "dark_pct_L": round(ref_l.dark_percent, 4),

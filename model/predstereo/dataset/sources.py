@@ -1,4 +1,12 @@
-"""Where the stereo pairs with ground truth come from: the embedded default, KITTI-2015, Middlebury 2014."""
+"""Where the stereo pairs with ground truth come from: the shipped scenes, KITTI-layout folders, Middlebury 2014.
+
+The default source is every shipped scene: the motorcycle pair bundled with
+scikit-image and the eleven KITTI and Middlebury pairs in `data/scenes/`.
+Each scene gives the same two base pairs, scaled to a pixel budget so that
+the CNN costs about the same on every one; every base pair records its scene,
+so the evaluation can keep a scene's crops, scales and augmentations on one
+side of a split.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +19,15 @@ import numpy as np
 
 from ..errors import InputError
 from ..imageio import load_rgb
+from ..paths import REPO_ROOT
 from .disparity_io import read_kitti_png, read_pfm
+
+SCENES_DIR = REPO_ROOT / "data" / "scenes"
+# About 2.5-4 s of PSMNet a sample on 2 cores; the second base pair is the same view at 3/4 of that scale.
+PIXEL_BUDGET = 120_000
+SECOND_SCALE = 0.75
+# Seeds per augmentation group and base pair. Twelve scenes, two base pairs each, 3 seeds: 528 samples.
+DEFAULT_SEEDS = {"default": 3}
 
 
 @dataclass(frozen=True)
@@ -22,6 +38,7 @@ class BasePair:
     left: np.ndarray
     right: np.ndarray
     truth: np.ndarray
+    scene: str = ""
 
 
 def check_sizes(name: str, left: np.ndarray, right: np.ndarray, truth: np.ndarray, files: tuple[Path, Path, Path]) -> None:
@@ -37,28 +54,41 @@ def scaled(pair: BasePair, scale: float, name: str) -> BasePair:
     left, right = (cv2.resize(im, (w, h), interpolation=cv2.INTER_AREA) for im in (pair.left, pair.right))
     truth = cv2.resize(np.where(np.isfinite(pair.truth), pair.truth, 0).astype(np.float32), (w, h), interpolation=cv2.INTER_NEAREST)
     truth = np.where(truth > 0, truth * (w / pair.left.shape[1]), np.inf).astype(np.float32)
-    return BasePair(name, left, right, truth)
+    return BasePair(name, left, right, truth, pair.scene)
 
 
 def cropped(pair: BasePair, top: int, left_col: int, height: int, width: int, name: str) -> BasePair:
     window = (slice(top, top + height), slice(left_col, left_col + width))
-    return BasePair(name, pair.left[window].copy(), pair.right[window].copy(), pair.truth[window].copy())
+    return BasePair(name, pair.left[window].copy(), pair.right[window].copy(), pair.truth[window].copy(), pair.scene)
 
 
-def default_bases() -> list[BasePair]:
-    """The motorcycle pair at two scales and in four full-resolution crops (disparities up to 60 px)."""
+def budget_bases(scene: BasePair) -> list[BasePair]:
+    """Two base pairs of a scene: scaled to the pixel budget (never up), and 3/4 of that."""
+    h, w = scene.left.shape[:2]
+    first = min(1.0, (PIXEL_BUDGET / (w * h)) ** 0.5)
+    out = []
+    for scale in (first, first * SECOND_SCALE):
+        name = f"{scene.scene}_s{round(100 * scale):03d}"
+        out.append(BasePair(name, scene.left, scene.right, scene.truth, scene.scene) if scale == 1.0 else scaled(scene, scale, name))
+    return out
+
+
+def motorcycle_scene() -> BasePair:
+    """The Middlebury 2014 motorcycle pair bundled with scikit-image (missing ground truth is +inf)."""
     from skimage import data
 
     left, right, truth = data.stereo_motorcycle()
-    full = BasePair("motorcycle", np.ascontiguousarray(left), np.ascontiguousarray(right), truth.astype(np.float32))
-    h, w = left.shape[:2]
-    bases = [scaled(full, 0.5, "motorcycle_s050"), scaled(full, 0.4, "motorcycle_s040")]
-    for index, (top, col) in enumerate(((0, 0), (0, w - 384), (h - 256, 0), (h - 256, w - 384))):
-        bases.append(cropped(full, top, col, 256, 384, f"motorcycle_crop{index}"))
-    return bases
+    return BasePair("motorcycle", np.ascontiguousarray(left), np.ascontiguousarray(right), truth.astype(np.float32), "motorcycle")
 
 
-def kitti_bases(folder: Path) -> Iterator[BasePair]:
+def default_bases() -> list[BasePair]:
+    """Every shipped scene, two base pairs each: the motorcycle pair, then `data/scenes/` in name order."""
+    scenes = [motorcycle_scene(), *kitti_scenes(SCENES_DIR)]
+    return [base for scene in scenes for base in budget_bases(scene)]
+
+
+def kitti_scenes(folder: Path) -> Iterator[BasePair]:
+    """Every `training/image_2/NAME_10.png` of a KITTI-2015-layout folder, at full size; NAME is the scene."""
     root = Path(folder) / "training"
     lefts = sorted((root / "image_2").glob("*_10.png"))
     if not lefts:
@@ -71,7 +101,14 @@ def kitti_bases(folder: Path) -> Iterator[BasePair]:
                 raise InputError(f"{path}: missing (KITTI layout: training/image_2, image_3, disp_occ_0)")
         left, right, truth = load_rgb(left_path), load_rgb(right_path), read_kitti_png(truth_path)
         check_sizes(left_path.stem, left, right, truth, (left_path, right_path, truth_path))
-        yield BasePair(f"kitti_{left_path.stem}", left, right, truth)
+        scene = left_path.stem.removesuffix("_10")
+        yield BasePair(scene, left, right, truth, scene)
+
+
+def kitti_bases(folder: Path) -> Iterator[BasePair]:
+    """`kitti:DIR`: every pair of the folder at full size, one base pair and one scene each."""
+    for pair in kitti_scenes(folder):
+        yield BasePair(f"kitti_{pair.scene}_10", pair.left, pair.right, pair.truth, pair.scene)
 
 
 def middlebury_bases(folder: Path) -> Iterator[BasePair]:
@@ -85,7 +122,7 @@ def middlebury_bases(folder: Path) -> Iterator[BasePair]:
                 raise InputError(f"{path}: missing (Middlebury layout: SCENE/im0.png, im1.png, disp0.pfm)")
         left, right, truth = load_rgb(files[0]), load_rgb(files[1]), read_pfm(files[2])
         check_sizes(scene.name, left, right, truth, files)
-        yield BasePair(f"middlebury_{scene.name}", left, right, truth)
+        yield BasePair(f"middlebury_{scene.name}", left, right, truth, scene.name)
 
 
 def bases_for(source: str) -> tuple[list[BasePair], str]:

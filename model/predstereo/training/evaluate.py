@@ -1,18 +1,31 @@
-"""The paper's experiments on a labelled table, all leave-one-group-out.
+"""The paper's experiments on a labelled table, measured on data the trees never saw.
 
-Table 3: accuracy of six classifiers per held-out group. Table 6: mean
-3-pixel error per group of each scheme (the CNN alone, SGM alone, CNN then
-SGM for two frames, random, perfect, PredictAll, PredStereo). PredStereo is
-the exported integer tree run by the golden model, so its numbers are the
-hardware's. Plus selection accuracy on crucial frames, the confidence
-predictor's error, feature use on decision paths, and the safety buffer.
+Two held-out views, each nested (hyper-parameters chosen by cross-validation
+inside every training fold, never on the test fold):
+
+* **held-out scenes** (leave-one-scene-out, the headline): train on every
+  augmentation group of the other scenes, test on a scene never seen in any
+  crop, scale or weather. This is the paper's section 6.4 protocol (train on
+  the augmented dataset, test on unseen frames) without the leak of near
+  copies of a test frame in the training set.
+* **unseen weather** (leave-one-augmentation-group-out): the tree never sees
+  fog when it is tested on fog; harsher, and the protocol of the paper's
+  Table 3.
+
+Table 3: accuracy of six classifiers per held-out group, plus their
+accuracy on held-out scenes. Table 6: mean 3-pixel error per group of each
+scheme (the CNN alone, SGM alone, CNN then SGM for two frames, random,
+perfect, PredictAll, PredStereo). PredStereo is the exported integer tree
+run by the golden model, so its numbers are the hardware's.
 """
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
+from joblib import Parallel, delayed
 from sklearn.ensemble import AdaBoostClassifier
 from sklearn.linear_model import LogisticRegression
 from sklearn.neighbors import KNeighborsClassifier
@@ -22,20 +35,27 @@ from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
 from sklearn.tree import DecisionTreeClassifier
 
+from ..errors import InputError
 from ..export import confidence_tree, selection_tree
-from ..predictor import predict
+from ..predictor import DEFAULT_CONF_MIN, predict
 from ..treefiles import TreePair
-from .fit import SEED, choose_confidence, choose_selection, confidence_inputs, confidence_model, logo_splits, selection_model
+from .bounds import bounds
+from .fit import SEED, choose_confidence, choose_selection, fit_confidence, fit_selection, splits_by
 from .table import ALL_FEATURES, Table
 
 CRUCIAL_MARGIN = 5.0  # percentage points between the two algorithms' errors
 SCHEMES = ("cnn", "sgm", "cnn_sgm", "random", "perfect", "predict_all", "predstereo")
+VIEWS = {"scene": "held-out scenes (leave-one-scene-out)", "group": "unseen weather (leave-one-augmentation-group-out)"}
 # KITTI's camera (paper section 6.5) and the half-speedometer rule.
 BASELINE_M = 0.54
 FOCAL_PX = 721.0
 SPEED_KMH = 70.0
 BUFFER_S = 1.8
 DISTANCES_M = (10, 20, 30, 40, 50)
+# Outer folds run side by side, one per core (the results do not depend on it).
+WORKERS = min(2, os.cpu_count() or 1)
+# Scenes whose frames the PSMNet checkpoint was fine-tuned on (docs/DATASET.md).
+FINE_TUNED_PREFIX = "kitti2015-"
 
 
 def classifiers() -> dict[str, object]:
@@ -49,9 +69,14 @@ def classifiers() -> dict[str, object]:
 
 
 def per_group(table: Table, values: np.ndarray) -> dict[str, float]:
+    """Mean per augmentation group, and `mean`: the mean of the group means (every weather counts once)."""
     out = {g: float(values[table.groups == g].mean()) for g in table.group_names}
     out["mean"] = float(np.mean([out[g] for g in table.group_names]))
     return out
+
+
+def fold_of(table: Table, view: str) -> np.ndarray:
+    return table.scenes if view == "scene" else table.groups
 
 
 @dataclass
@@ -59,48 +84,57 @@ class Predictions:
     predstereo_label: np.ndarray
     predstereo_confidence: np.ndarray
     predict_all_label: np.ndarray
+    chosen: list[dict]  # the hyper-parameters each outer fold chose
 
 
-def held_out_predictions(table: Table) -> Predictions:
-    """For each group: choose hyper-parameters and fit on the other groups, predict the held-out one."""
+def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+    """One outer fold: hyper-parameters chosen on the training part only (nested), fit on it, predict the test part."""
+    train = table.subset(train_idx)
+    sel_params, _ = choose_selection(train)
+    conf_params, _ = choose_confidence(train)
+    all_params, _ = choose_selection(train, "x_all")
+    trees = TreePair(selection_tree(fit_selection(train, sel_params)), confidence_tree(fit_confidence(train, conf_params)))
+    got = predict(trees, table.x[test_idx])
+    label_all = fit_selection(train, all_params, "x_all").predict(table.x_all[test_idx])
+    return got.label, got.confidence, label_all, {"selection": sel_params, "confidence": conf_params, "predict_all": all_params}
+
+
+def held_out_predictions(table: Table, view: str, workers: int = WORKERS) -> Predictions:
+    """Every sample predicted by trees that never saw its fold (its scene, or its augmentation group)."""
     n = len(table.names)
     label, confidence, label_all = np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64)
-    for train_idx, test_idx in logo_splits(table):
-        train = subset(table, train_idx)
-        sel_params, _ = choose_selection(train) if len(train.group_names) > 1 else ({"max_depth": 5}, 0.0)
-        conf_params, _ = choose_confidence(train) if len(train.group_names) > 1 else ({"max_depth": 5}, 0.0)
-        sel = selection_model(sel_params).fit(train.x, train.label)
-        conf = confidence_model(conf_params).fit(confidence_inputs(train.x, train.label), train.confidence)
-        trees = TreePair(selection_tree(sel), confidence_tree(conf))
-        got = predict(trees, table.x[test_idx])
-        label[test_idx], confidence[test_idx] = got.label, got.confidence
-        everything = DecisionTreeClassifier(max_depth=5, random_state=SEED).fit(train.x_all, train.label)
-        label_all[test_idx] = everything.predict(table.x_all[test_idx])
-    return Predictions(label, confidence, label_all)
+    splits = splits_by(fold_of(table, view))
+    if workers > 1:
+        results = Parallel(n_jobs=workers)(delayed(fold_predictions)(table, tr, te) for tr, te in splits)
+    else:
+        results = [fold_predictions(table, tr, te) for tr, te in splits]
+    chosen = []
+    for (_, test_idx), (fold_label, fold_conf, fold_all, params) in zip(splits, results, strict=True):
+        label[test_idx], confidence[test_idx], label_all[test_idx] = fold_label, fold_conf, fold_all
+        chosen.append({"held_out": str(fold_of(table, view)[test_idx][0]), **params})
+    return Predictions(label, confidence, label_all, chosen)
 
 
-def subset(table: Table, index: np.ndarray) -> Table:
-    return Table([table.names[i] for i in index], table.groups[index], table.x[index], table.x_all[index], table.err_a[index],
-                 table.err_b[index], table.label[index], table.confidence[index], table.digest)
+def held_out_accuracy(table: Table, model: object, view: str) -> np.ndarray:
+    correct = np.zeros(len(table.names))
+    for train_idx, test_idx in splits_by(fold_of(table, view)):
+        if len(set(table.label[train_idx].tolist())) < 2:
+            guess = np.full(len(test_idx), table.label[train_idx][0])
+        else:
+            guess = model.fit(table.x[train_idx], table.label[train_idx]).predict(table.x[test_idx])  # type: ignore[attr-defined]
+        correct[test_idx] = guess == table.label[test_idx]
+    return correct
 
 
-def table3(table: Table) -> dict[str, dict[str, float]]:
+def table3(table: Table, by_group: Predictions, by_scene: Predictions) -> dict[str, dict[str, float]]:
+    """Accuracy per held-out augmentation group (the paper's protocol), and `held_out_scenes`: on unseen scenes."""
     out = {}
-    splits = logo_splits(table)
     for name, model in classifiers().items():
-        correct = np.zeros(len(table.names))
-        for train_idx, test_idx in splits:
-            if len(set(table.label[train_idx].tolist())) < 2:
-                guess = np.full(len(test_idx), table.label[train_idx][0])
-            else:
-                guess = model.fit(table.x[train_idx], table.label[train_idx]).predict(table.x[test_idx])
-            correct[test_idx] = guess == table.label[test_idx]
-        out[name] = per_group(table, 100 * correct)
+        out[name] = per_group(table, 100 * held_out_accuracy(table, model, "group"))
+        out[name]["held_out_scenes"] = float(100 * held_out_accuracy(table, model, "scene").mean())
+    out["DT"] = per_group(table, 100 * (by_group.predstereo_label == table.label))
+    out["DT"]["held_out_scenes"] = float(100 * (by_scene.predstereo_label == table.label).mean())
     return out
-
-
-def chosen_error(table: Table, label: np.ndarray) -> np.ndarray:
-    return np.where(label == 1, table.err_b, table.err_a)
 
 
 def cnn_then_sgm(table: Table) -> np.ndarray:
@@ -112,9 +146,9 @@ def cnn_then_sgm(table: Table) -> np.ndarray:
     return label
 
 
-def table6(table: Table, held_out: Predictions) -> dict[str, dict[str, float]]:
+def scheme_labels(table: Table, held_out: Predictions) -> dict[str, np.ndarray]:
     rng = np.random.default_rng(SEED)
-    labels = {
+    return {
         "cnn": np.zeros(len(table.names), np.int64),
         "sgm": np.ones(len(table.names), np.int64),
         "cnn_sgm": cnn_then_sgm(table),
@@ -123,7 +157,80 @@ def table6(table: Table, held_out: Predictions) -> dict[str, dict[str, float]]:
         "predict_all": held_out.predict_all_label,
         "predstereo": held_out.predstereo_label,
     }
-    return {scheme: per_group(table, chosen_error(table, labels[scheme])) for scheme in SCHEMES}
+
+
+def table6(table: Table, held_out: Predictions) -> dict[str, dict[str, float]]:
+    labels = scheme_labels(table, held_out)
+    return {scheme: per_group(table, table.chosen_error(labels[scheme])) for scheme in SCHEMES}
+
+
+def per_scene(table: Table, held_out: Predictions) -> dict[str, dict[str, float | int]]:
+    """Held-out-scene errors per scene: who wins there, and what the predictor made of it."""
+    labels = scheme_labels(table, held_out)
+    out = {}
+    for scene in table.scene_names:
+        mask = table.scenes == scene
+        row: dict[str, float | int] = {"samples": int(mask.sum()), "cnn_wins": int((table.label[mask] == 0).sum()),
+                                       "sgm_wins": int((table.label[mask] == 1).sum())}
+        for scheme in ("cnn", "sgm", "perfect", "predstereo"):
+            row[scheme] = float(table.chosen_error(labels[scheme])[mask].mean())
+        row["selection_accuracy"] = float(100 * (held_out.predstereo_label[mask] == table.label[mask]).mean())
+        out[scene] = row
+    return out
+
+
+def selection_figures(table: Table, held_out: Predictions) -> dict[str, float | int | None]:
+    correct = held_out.predstereo_label == table.label
+    crucial = table.gap > CRUCIAL_MARGIN
+    return {
+        "selection_accuracy": float(100 * correct.mean()),
+        "crucial_accuracy": float(100 * correct[crucial].mean()) if crucial.any() else None,
+        "crucial_frames": int(crucial.sum()),
+    }
+
+
+def confidence_figures(table: Table, held_out: Predictions, conf_min: int = DEFAULT_CONF_MIN) -> dict:
+    """The confidence output against what it claims: 100 minus the error of the algorithm actually chosen.
+
+    `low_conf` should flag the frames where the chosen algorithm does worst;
+    a frame deserves the flag when its chosen algorithm's real confidence is
+    below CONF_MIN, so precision and recall are taken against that.
+    """
+    actual = 100.0 - table.chosen_error(held_out.predstereo_label)
+    error = np.abs(held_out.predstereo_confidence - actual)
+    flagged = held_out.predstereo_confidence < conf_min
+    deserved = actual < conf_min
+    hits = int((flagged & deserved).sum())
+    return {
+        "confidence_mae": float(error.mean()),
+        "confidence_mae_per_group": per_group(table, error),
+        "confidence_mae_vs_best": float(np.abs(held_out.predstereo_confidence - table.confidence).mean()),
+        "confidence_within_5": float(100 * (error <= 5).mean()),
+        "low_conf": {
+            "conf_min": conf_min,
+            "flagged": int(flagged.sum()),
+            "deserved": int(deserved.sum()),
+            "precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
+            "recall": float(100 * hits / deserved.sum()) if deserved.any() else None,
+            "chosen_error_flagged": float((100 - actual[flagged]).mean()) if flagged.any() else None,
+            "chosen_error_unflagged": float((100 - actual[~flagged]).mean()) if (~flagged).any() else None,
+        },
+    }
+
+
+def low_conf_sweep(table: Table, held_out: Predictions, deserved_below: int = DEFAULT_CONF_MIN) -> list[dict]:
+    """Precision and recall of `low_conf` for every CONF_MIN a user might set, against one fixed truth: the
+    frames whose chosen algorithm is really below `deserved_below` % confidence."""
+    actual = 100.0 - table.chosen_error(held_out.predstereo_label)
+    deserved = actual < deserved_below
+    out = []
+    for conf_min in range(0, 101, 5):
+        flagged = held_out.predstereo_confidence < conf_min
+        hits = int((flagged & deserved).sum())
+        out.append({"conf_min": conf_min, "flagged": int(flagged.sum()),
+                    "precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
+                    "recall": float(100 * hits / deserved.sum()) if deserved.any() else None})
+    return out
 
 
 def feature_use(table: Table) -> dict[str, list[int]]:
@@ -156,28 +263,44 @@ def safety_buffer(table6_result: dict[str, dict[str, float]]) -> dict[str, dict[
     return out
 
 
-def evaluate(table: Table) -> dict:
-    held_out = held_out_predictions(table)
-    t6 = table6(table, held_out)
-    correct = held_out.predstereo_label == table.label
-    crucial = np.abs(table.err_a - table.err_b) > CRUCIAL_MARGIN
-    chosen = chosen_error(table, held_out.predstereo_label)
-    conf_target = 100.0 - chosen
-    conf_error = np.abs(held_out.predstereo_confidence - table.confidence)
-    t3 = table3(table)
-    t3["DT"] = per_group(table, 100 * correct.astype(float))
+def fine_tuned_split(table: Table) -> dict[str, float | None]:
+    """The CNN's error on the frames its checkpoint was fine-tuned on, apart from the rest."""
+    tuned = np.array([s.startswith(FINE_TUNED_PREFIX) for s in table.scenes])
     return {
-        "table3": t3,
+        "fine_tuned_scenes": sorted(set(table.scenes[tuned].tolist())),
+        "cnn_on_fine_tuned": float(table.err_a[tuned].mean()) if tuned.any() else None,
+        "cnn_elsewhere": float(table.err_a[~tuned].mean()) if (~tuned).any() else None,
+        "sgm_on_fine_tuned": float(table.err_b[tuned].mean()) if tuned.any() else None,
+        "sgm_elsewhere": float(table.err_b[~tuned].mean()) if (~tuned).any() else None,
+    }
+
+
+def evaluate(table: Table) -> dict:
+    if len(table.scene_names) < 3:
+        raise InputError(f"held-out-scene evaluation needs at least three scenes (two to cross-validate on in each fold); "
+                         f"the table has {table.scene_names}")
+    by_scene = held_out_predictions(table, "scene")
+    by_group = held_out_predictions(table, "group")
+    t6 = table6(table, by_scene)
+    t6_weather = table6(table, by_group)
+    return {
+        "protocol": VIEWS["scene"],
+        "table3": table3(table, by_group, by_scene),
         "table6": t6,
-        "selection_accuracy": float(100 * correct.mean()),
-        "crucial_accuracy": float(100 * correct[crucial].mean()) if crucial.any() else None,
+        **selection_figures(table, by_scene),
         "crucial_margin": CRUCIAL_MARGIN,
-        "crucial_frames": int(crucial.sum()),
-        "confidence_mae": float(conf_error.mean()),
-        "confidence_within_5": float(100 * (conf_error <= 5).mean()),
-        "confidence_mae_vs_chosen": float(np.abs(held_out.predstereo_confidence - conf_target).mean()),
+        **confidence_figures(table, by_scene),
+        "low_conf_sweep": low_conf_sweep(table, by_scene),
+        "table6_unseen_weather": t6_weather,
+        "unseen_weather": {**selection_figures(table, by_group), **confidence_figures(table, by_group)},
+        "per_scene": per_scene(table, by_scene),
+        "bounds": bounds(table, CRUCIAL_MARGIN),
+        "cnn_fine_tuning": fine_tuned_split(table),
+        "hyper_parameters": {"held_out_scenes": by_scene.chosen, "unseen_weather": by_group.chosen},
         "feature_use": {name: float(100 * np.mean(np.array(v) > 0)) for name, v in feature_use(table).items()},
         "safety_buffer_ms": safety_buffer(t6),
         "samples": len(table.names),
+        "scenes": len(table.scene_names),
+        "scene_names": table.scene_names,
         "groups": table.group_names,
     }

@@ -75,31 +75,126 @@ def tree_figure(table: Table, path: Path) -> None:
     save_figure(fig, path, dpi=100)
 
 
+def scene_table(per_scene: dict[str, dict]) -> str:
+    lines = ["| scene | samples | CNN wins | SGM wins | cnn | sgm | perfect | predstereo | selection accuracy % |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for scene, row in per_scene.items():
+        lines.append(f"| {scene} | {row['samples']} | {row['cnn_wins']} | {row['sgm_wins']} | {row['cnn']:.2f} | {row['sgm']:.2f} | "
+                     f"{row['perfect']:.2f} | {row['predstereo']:.2f} | {row['selection_accuracy']:.1f} |")
+    return "\n".join(lines)
+
+
+def percent(value: float | None) -> str:
+    return "n/a" if value is None else f"{value:.1f} %"
+
+
+def confidence_lines(result: dict) -> list[str]:
+    low = result["low_conf"]
+    return [
+        f"Confidence predictor: mean absolute error {result['confidence_mae']:.2f} points against 100 minus the chosen "
+        f"algorithm's error ({result['confidence_mae_vs_best']:.2f} against 100 minus the better algorithm's), "
+        f"{result['confidence_within_5']:.1f} % within 5 points.",
+        f"`low_conf` at CONF_MIN = {low['conf_min']}: {low['flagged']} frames flagged, {low['deserved']} whose chosen algorithm "
+        f"is really below {low['conf_min']} % confidence; precision {percent(low['precision'])}, recall {percent(low['recall'])}.",
+    ]
+
+
+def bounds_lines(result: dict) -> list[str]:
+    b = result["bounds"]
+    t6 = result["table6"]
+    return [
+        "| | mean 3-pixel error % |",
+        "|---|---|",
+        f"| perfect predictor | {t6['perfect']['mean']:.2f} |",
+        f"| target (perfect + 25 % of the gap to the better single algorithm) | {b['target_mean']:.2f} |",
+        f"| depth-5 tree trained on the whole table, scored on it (crucial-frame accuracy "
+        f"{percent(b['depth5_trained_on_test_table_crucial_accuracy'])}) | {b['depth5_trained_on_test_table']['mean']:.2f} |",
+        f"| depth-5 tree per scene, trained on that scene, scored on it | {b['depth5_trained_on_each_test_scene']['mean']:.2f} |",
+        f"| PredStereo on held-out scenes | {t6['predstereo']['mean']:.2f} |",
+        f"| the better single algorithm | {min(t6['cnn']['mean'], t6['sgm']['mean']):.2f} |",
+    ]
+
+
+def confidence_figure(table: Table, path: Path, mae: dict[str, float]) -> None:
+    fig, ax = plt.subplots(figsize=(9, 4))
+    groups = table.group_names
+    ax.bar(range(len(groups) + 1), [mae[g] for g in [*groups, "mean"]], color="tab:purple")
+    ax.set_xticks(range(len(groups) + 1), [*groups, "mean"])
+    ax.set_ylabel("mean absolute error (points)")
+    ax.set_title("Confidence error per group on held-out scenes")
+    save_figure(fig, path)
+
+
+def low_conf_figure(sweep: list[dict], path: Path, deserved_below: int) -> None:
+    fig, ax = plt.subplots(figsize=(7, 4))
+    conf_min = [row["conf_min"] for row in sweep]
+    for key in ("precision", "recall"):
+        ax.plot(conf_min, [np.nan if row[key] is None else row[key] for row in sweep], marker="o", label=key)
+    ax.axvline(deserved_below, color="grey", linestyle=":", label="reset CONF_MIN")
+    ax.set_xlabel("CONF_MIN")
+    ax.set_ylabel("%")
+    ax.set_title(f"low_conf against frames whose chosen algorithm is below {deserved_below} % confidence")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    save_figure(fig, path)
+
+
+def sweep_line(sweep: list[dict]) -> str:
+    cells = [f"{row['conf_min']}: {percent(row['precision'])} / {percent(row['recall'])}" for row in sweep if row["conf_min"] % 10 == 0]
+    return "Precision / recall of `low_conf` by CONF_MIN (same truth): " + "; ".join(cells) + "."
+
+
 def write_reports(table_path: Path, out: Path) -> dict:
     table = load_table(table_path)
     result = evaluate(table)
     out.mkdir(parents=True, exist_ok=True)
     (out / "evaluation.json").write_text(json.dumps(result, indent=2) + "\n")
     groups = table.group_names
+    weather = result["unseen_weather"]
+    t3_groups = [*groups, "held_out_scenes"]
     md = [
-        "# PredStereo evaluation (leave-one-group-out)",
+        "# PredStereo evaluation",
         "",
-        f"Table: `{table_path.name}`, {result['samples']} samples, groups {', '.join(groups)}.",
+        f"Table: `{table_path.name}`, {result['samples']} samples of {result['scenes']} scenes, groups {', '.join(groups)}.",
+        "Every figure is measured on frames the trees never saw, with hyper-parameters chosen by cross-validation inside",
+        "each training fold: on **held-out scenes** (leave-one-scene-out; every crop, scale and augmentation of the test scene",
+        "is out of the training set) unless it says **unseen weather** (leave-one-augmentation-group-out).",
         "",
-        "## Table 3 — selection accuracy (%) of classifiers on B_L, K_L, B_R, K_R",
-        "",
-        markdown_table(result["table3"], groups, 1, PAPER_TABLE3_MEAN),
-        "",
-        "## Table 6 — mean 3-pixel error (%) of each scheme",
+        "## Table 6 — mean 3-pixel error (%) of each scheme, held-out scenes",
         "",
         markdown_table({s: result["table6"][s] for s in SCHEMES}, groups, 2, PAPER_TABLE6_MEAN),
         "",
         f"Selection accuracy {result['selection_accuracy']:.1f} % (paper 82.5 %); on the {result['crucial_frames']} crucial "
-        f"frames (errors more than {result['crucial_margin']:.0f} points apart) {result['crucial_accuracy']:.1f} % (paper 96.6 %).",
-        f"Confidence predictor: mean absolute error {result['confidence_mae']:.2f} points, "
-        f"{result['confidence_within_5']:.1f} % within 5 points.",
+        f"frames (errors more than {result['crucial_margin']:.0f} points apart) {percent(result['crucial_accuracy'])} (paper 96.6 %).",
+        *confidence_lines(result),
+        sweep_line(result["low_conf_sweep"]),
         "",
-        "## Safety buffer (ms cut from 1.8 s at 70 km/h)",
+        "Confidence error per group (points): "
+        + ", ".join(f"{g} {result['confidence_mae_per_group'][g]:.1f}" for g in [*groups, "mean"]) + ".",
+        "",
+        "## What these features can reach",
+        "",
+        *bounds_lines(result),
+        "",
+        "## Per scene (held-out scenes)",
+        "",
+        scene_table(result["per_scene"]),
+        "",
+        "## Table 6, unseen weather — mean 3-pixel error (%) of each scheme, leave-one-augmentation-group-out",
+        "",
+        markdown_table({s: result["table6_unseen_weather"][s] for s in SCHEMES}, groups, 2, PAPER_TABLE6_MEAN),
+        "",
+        f"Selection accuracy {weather['selection_accuracy']:.1f} %; crucial frames {percent(weather['crucial_accuracy'])}; "
+        f"confidence MAE {weather['confidence_mae']:.2f} points.",
+        "",
+        "## Table 3 — selection accuracy (%) of classifiers on B_L, K_L, B_R, K_R",
+        "",
+        "Per held-out augmentation group (the paper's protocol); `held_out_scenes` is the accuracy over every frame when",
+        "each scene is held out in turn.",
+        "",
+        markdown_table(result["table3"], t3_groups, 1, PAPER_TABLE3_MEAN),
+        "",
+        "## Safety buffer (ms cut from 1.8 s at 70 km/h, held-out scenes)",
         "",
         "| scheme | " + " | ".join(f"{z} m" for z in DISTANCES_M) + " |",
         "|---|" + "---|" * len(DISTANCES_M),
@@ -113,9 +208,14 @@ def write_reports(table_path: Path, out: Path) -> dict:
         "",
     ]
     (out / "evaluation.md").write_text("\n".join(md))
-    bar_chart(result["table3"], groups, "Table 3: selection accuracy per held-out group", "accuracy (%)", out / "table3.png")
-    bar_chart({s: result["table6"][s] for s in SCHEMES}, groups, "Table 6: mean 3-pixel error per held-out group", "3-pixel error (%)",
-              out / "table6.png")
+    bar_chart(result["table3"], t3_groups, "Table 3: selection accuracy per held-out group, and over held-out scenes", "accuracy (%)",
+              out / "table3.png")
+    bar_chart({s: result["table6"][s] for s in SCHEMES}, groups, "Table 6: mean 3-pixel error per group, held-out scenes",
+              "3-pixel error (%)", out / "table6.png")
+    bar_chart({s: result["table6_unseen_weather"][s] for s in SCHEMES}, groups,
+              "Table 6, unseen weather: mean 3-pixel error per held-out group", "3-pixel error (%)", out / "table6_unseen_weather.png")
+    confidence_figure(table, out / "confidence.png", result["confidence_mae_per_group"])
+    low_conf_figure(result["low_conf_sweep"], out / "low_conf.png", result["low_conf"]["conf_min"])
     safety_figure(result["safety_buffer_ms"], out / "safety_buffer.png")
     feature_figure(table, out / "feature_use.png")
     tree_figure(table, out / "selection_tree.png")

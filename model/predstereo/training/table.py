@@ -20,6 +20,7 @@ ALL_FEATURES = (*FEATURE_NAMES, "brightness_L", "dark_pct_L", "brightness_R", "d
 class Table:
     names: list[str]
     groups: np.ndarray      # augmentation group of each sample
+    scenes: np.ndarray      # the scene each sample was cut, scaled and augmented from
     x: np.ndarray           # (n, 4) integer hardware features
     x_all: np.ndarray       # (n, 13) every feature PredictAll may use
     err_a: np.ndarray
@@ -31,6 +32,22 @@ class Table:
     @property
     def group_names(self) -> list[str]:
         return sorted(set(self.groups.tolist()))
+
+    @property
+    def scene_names(self) -> list[str]:
+        return sorted(set(self.scenes.tolist()))
+
+    @property
+    def gap(self) -> np.ndarray:
+        """How much choosing wrong costs on each sample, in 3-pixel-error points."""
+        return np.abs(self.err_a - self.err_b)
+
+    def chosen_error(self, label: np.ndarray) -> np.ndarray:
+        return np.where(label == 1, self.err_b, self.err_a)
+
+    def subset(self, index: np.ndarray) -> Table:
+        return Table([self.names[i] for i in index], self.groups[index], self.scenes[index], self.x[index], self.x_all[index],
+                     self.err_a[index], self.err_b[index], self.label[index], self.confidence[index], self.digest)
 
 
 def load_table(path: Path) -> Table:
@@ -44,6 +61,7 @@ def load_table(path: Path) -> Table:
         table = Table(
             names=[r["sample"] for r in rows],
             groups=np.array([r["group"] for r in rows]),
+            scenes=np.array([r["scene"] for r in rows]),
             x=np.array([[int(r[k]) for k in FEATURE_NAMES] for r in rows], np.int64),
             x_all=np.array([[float(r[k]) for k in ALL_FEATURES] for r in rows], np.float64),
             err_a=np.array([float(r["err_a"]) for r in rows]),
@@ -57,5 +75,5 @@ def load_table(path: Path) -> Table:
     except ValueError as error:
         raise InputError(f"{path}: a value does not parse ({error})") from None
     if len(table.group_names) < 2:
-        raise InputError(f"{path}: leave-one-group-out needs at least two groups, the table has {table.group_names}")
+        raise InputError(f"{path}: the evaluation needs at least two augmentation groups, the table has {table.group_names}")
     return table

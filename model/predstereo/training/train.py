@@ -13,15 +13,17 @@ from .table import load_table
 def train(table_path: Path, out: Path) -> dict:
     table = load_table(table_path)
     fitted = fit_trees(table)
-    description = (f"{table_path.name}: {len(table.names)} samples in groups {', '.join(table.group_names)}; "
+    description = (f"{table_path.name}: {len(table.names)} samples of {len(table.scene_names)} scenes in groups "
+                   f"{', '.join(table.group_names)}; "
                    "A = PSMNet (KITTI-2015 checkpoint), B = OpenCV StereoSGBM 3-way; labels and targets from the KITTI 3-pixel error")
     extra = {
         "dataset_sha256": table.digest,
         "seed": SEED,
         "hyper_parameters": {
-            "chosen_by": "leave-one-group-out cross-validation over the augmentation groups",
+            "chosen_by": f"leave-one-{fitted.folds.replace(' ', '-')}-out cross-validation: the lowest held-out mean error "
+                         "of the chosen algorithm (selection), the lowest held-out mean absolute error (confidence)",
             "selection": fitted.selection_params, "selection_grid": SELECTION_GRID,
-            "selection_cv_accuracy": round(fitted.selection_cv_accuracy, 6),
+            "selection_cv_error": round(fitted.selection_cv_error, 6),
             "confidence": fitted.confidence_params, "confidence_grid": CONFIDENCE_GRID,
             "confidence_cv_mae": round(fitted.confidence_cv_mae, 6),
         },
