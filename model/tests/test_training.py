@@ -67,6 +67,9 @@ def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path]) -> None
     assert result["scenes"] == len(table.scene_names)
     assert all("held_out_scenes" in row for row in result["table3"].values())
     assert {"precision", "recall"} <= set(result["low_conf"])
+    assert set(result["confidence_mae_per_scheme"]) == set(SCHEMES)
+    # The predictor's own label: the per-scheme figure for predstereo is the headline confidence error.
+    assert result["confidence_mae_per_scheme"]["predstereo"] == pytest.approx(result["confidence_mae"])
     assert [c["held_out"] for c in result["hyper_parameters"]["held_out_scenes"]] == table.scene_names
     for name in ("evaluation.md", "table3.png", "table6.png", "table6_unseen_weather.png", "confidence.png", "low_conf.png",
                  "safety_buffer.png", "feature_use.png", "selection_tree.png"):

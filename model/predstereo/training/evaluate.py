@@ -84,10 +84,12 @@ class Predictions:
     predstereo_label: np.ndarray
     predstereo_confidence: np.ndarray
     predict_all_label: np.ndarray
+    confidence_if: np.ndarray  # (n, 2): the hardware's confidence when the label is 0 (the CNN) and 1 (SGM)
     chosen: list[dict]  # the hyper-parameters each outer fold chose
 
 
-def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                                                          np.ndarray, dict]:
     """One outer fold: hyper-parameters chosen on the training part only (nested), fit on it, predict the test part."""
     train = table.subset(train_idx)
     sel_params, _ = choose_selection(train)
@@ -96,23 +98,27 @@ def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) 
     trees = TreePair(selection_tree(fit_selection(train, sel_params)), confidence_tree(fit_confidence(train, conf_params)))
     got = predict(trees, table.x[test_idx])
     label_all = fit_selection(train, all_params, "x_all").predict(table.x_all[test_idx])
-    return got.label, got.confidence, label_all, {"selection": sel_params, "confidence": conf_params, "predict_all": all_params}
+    x = table.x[test_idx]
+    confidence_if = np.column_stack([trees.confidence.evaluate(np.column_stack([x, np.full(len(x), label)])) for label in (0, 1)])
+    return got.label, got.confidence, label_all, confidence_if, {"selection": sel_params, "confidence": conf_params,
+                                                                 "predict_all": all_params}
 
 
 def held_out_predictions(table: Table, view: str, workers: int = WORKERS) -> Predictions:
     """Every sample predicted by trees that never saw its fold (its scene, or its augmentation group)."""
     n = len(table.names)
     label, confidence, label_all = np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64)
+    confidence_if = np.zeros((n, 2), np.int64)
     splits = splits_by(fold_of(table, view))
     if workers > 1:
         results = Parallel(n_jobs=workers)(delayed(fold_predictions)(table, tr, te) for tr, te in splits)
     else:
         results = [fold_predictions(table, tr, te) for tr, te in splits]
     chosen = []
-    for (_, test_idx), (fold_label, fold_conf, fold_all, params) in zip(splits, results, strict=True):
-        label[test_idx], confidence[test_idx], label_all[test_idx] = fold_label, fold_conf, fold_all
+    for (_, test_idx), (fold_label, fold_conf, fold_all, fold_if, params) in zip(splits, results, strict=True):
+        label[test_idx], confidence[test_idx], label_all[test_idx], confidence_if[test_idx] = fold_label, fold_conf, fold_all, fold_if
         chosen.append({"held_out": str(fold_of(table, view)[test_idx][0]), **params})
-    return Predictions(label, confidence, label_all, chosen)
+    return Predictions(label, confidence, label_all, confidence_if, chosen)
 
 
 def held_out_accuracy(table: Table, model: object, view: str) -> np.ndarray:
@@ -189,6 +195,17 @@ def selection_figures(table: Table, held_out: Predictions) -> dict[str, float | 
     }
 
 
+def confidence_per_scheme(table: Table, held_out: Predictions) -> dict[str, float]:
+    """The confidence output's mean absolute error if the predictor's label came from each scheme of Table 6:
+    the confidence tree asked about the algorithm that scheme runs, against that algorithm's real confidence."""
+    out = {}
+    rows = np.arange(len(table.names))
+    for scheme, label in scheme_labels(table, held_out).items():
+        predicted = held_out.confidence_if[rows, label]
+        out[scheme] = float(np.abs(predicted - (100.0 - table.chosen_error(label))).mean())
+    return out
+
+
 def confidence_figures(table: Table, held_out: Predictions, conf_min: int = DEFAULT_CONF_MIN) -> dict:
     """The confidence output against what it claims: 100 minus the error of the algorithm actually chosen.
 
@@ -204,6 +221,7 @@ def confidence_figures(table: Table, held_out: Predictions, conf_min: int = DEFA
     return {
         "confidence_mae": float(error.mean()),
         "confidence_mae_per_group": per_group(table, error),
+        "confidence_mae_per_scheme": confidence_per_scheme(table, held_out),
         "confidence_mae_vs_best": float(np.abs(held_out.predstereo_confidence - table.confidence).mean()),
         "confidence_within_5": float(100 * (error <= 5).mean()),
         "low_conf": {

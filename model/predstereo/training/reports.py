@@ -171,6 +171,8 @@ def write_reports(table_path: Path, out: Path) -> dict:
         "",
         "Confidence error per group (points): "
         + ", ".join(f"{g} {result['confidence_mae_per_group'][g]:.1f}" for g in [*groups, "mean"]) + ".",
+        "Confidence error per scheme (points; the confidence tree asked about the algorithm each Table 6 scheme runs): "
+        + ", ".join(f"{s} {v:.1f}" for s, v in result["confidence_mae_per_scheme"].items()) + ".",
         "",
         "## What these features can reach",
         "",
