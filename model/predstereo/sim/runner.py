@@ -44,6 +44,10 @@ PCH_FIX = "CFG_CXXFLAGS_PCH_I=-include"
 
 
 def prepare_verilator_make() -> None:
+    # Verilator's make compiles through $(OBJCACHE): with ccache, every build
+    # after the first takes the Verilator runtime's objects from the cache.
+    if "OBJCACHE" not in os.environ and shutil.which("ccache") is not None:
+        os.environ["OBJCACHE"] = "ccache"
     flags = os.environ.get("MAKEFLAGS", "")
     if PCH_FIX in flags:
         return
