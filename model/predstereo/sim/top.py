@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import cocotb
 from cocotb.handle import SimHandleBase
-from cocotb.triggers import FallingEdge
+from cocotb.triggers import FallingEdge, RisingEdge
 
 from .. import regmap
 from ..treefiles import TreePair, node_words
@@ -31,15 +31,23 @@ class ResultMonitor:
         self.listeners: list = []
 
     async def run(self) -> None:
+        """Asleep until result_valid rises (not woken every clock), then one result per clock it stays high,
+        so that results in consecutive clocks are all taken."""
         dut = self.dut
         while True:
+            await RisingEdge(dut.result_valid)
             await FallingEdge(dut.clk)
-            if int(dut.result_valid.value):
-                result = Result(cycle(), int(dut.result_label.value), int(dut.result_conf.value),
-                                bool(int(dut.result_low_conf.value)), bool(int(dut.result_error.value)))
-                self.results.append(result)
-                for listener in self.listeners:
-                    listener(result)
+            while int(dut.result_valid.value):
+                self.take()
+                await FallingEdge(dut.clk)
+
+    def take(self) -> None:
+        dut = self.dut
+        result = Result(cycle(), int(dut.result_label.value), int(dut.result_conf.value),
+                        bool(int(dut.result_low_conf.value)), bool(int(dut.result_error.value)))
+        self.results.append(result)
+        for listener in self.listeners:
+            listener(result)
 
 
 def tree_writes(pair: TreePair) -> list[tuple[int, int]]:
