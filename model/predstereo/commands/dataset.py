@@ -10,7 +10,6 @@ from ..paths import BUILD_DIR
 DEFAULT_CACHE = BUILD_DIR / "cache" / "disparity"
 
 
-
 def register(commands: argparse._SubParsersAction) -> None:
     parser = commands.add_parser("dataset", help="build the labelled stereo dataset")
     actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")

@@ -11,7 +11,7 @@ side of a split.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import cv2
@@ -69,7 +69,7 @@ def budget_bases(scene: BasePair) -> list[BasePair]:
     out = []
     for scale in (first, first * SECOND_SCALE):
         name = f"{scene.scene}_s{round(100 * scale):03d}"
-        out.append(BasePair(name, scene.left, scene.right, scene.truth, scene.scene) if scale == 1.0 else scaled(scene, scale, name))
+        out.append(replace(scene, name=name) if scale == 1.0 else scaled(scene, scale, name))
     return out
 
 
@@ -108,7 +108,7 @@ def kitti_scenes(folder: Path) -> Iterator[BasePair]:
 def kitti_bases(folder: Path) -> Iterator[BasePair]:
     """`kitti:DIR`: every pair of the folder at full size, one base pair and one scene each."""
     for pair in kitti_scenes(folder):
-        yield BasePair(f"kitti_{pair.scene}_10", pair.left, pair.right, pair.truth, pair.scene)
+        yield replace(pair, name=f"kitti_{pair.scene}_10")
 
 
 def middlebury_bases(folder: Path) -> Iterator[BasePair]:

@@ -2,9 +2,10 @@
 
 * the oracle gap: what a perfect predictor wins over each single algorithm;
 * a depth-5 tree trained on the very frames it is scored on (the whole
-  table, and each scene on its own): no held-out predictor on the same
-  features and depth does better than these, so when they miss a target the
-  features, not the fitting, are what is short.
+  table, and each scene on its own). CART is greedy, so this is not a proven
+  optimum, but a tree that has seen its test frames is the most a held-out
+  tree of the same depth on the same features can hope to match: when it
+  misses a target, the features, not the fitting, are what is short.
 """
 
 from __future__ import annotations
@@ -20,12 +21,6 @@ TARGET_GAP_SHARE = 0.25
 ORACLE_GRID = {"max_depth": [5], "min_samples_leaf": [1], "criterion": ["gini", "entropy"], "weighting": ["gap", "none"]}
 
 
-def group_means(table: Table, values: np.ndarray) -> dict[str, float]:
-    out = {g: float(values[table.groups == g].mean()) for g in table.group_names}
-    out["mean"] = float(np.mean([out[g] for g in table.group_names]))
-    return out
-
-
 def in_sample_label(table: Table) -> np.ndarray:
     """The labels of the best depth-5 tree fitted to the frames it is then scored on."""
     if len(set(table.label.tolist())) < 2:
@@ -34,32 +29,25 @@ def in_sample_label(table: Table) -> np.ndarray:
     return min(candidates, key=lambda label: float(table.chosen_error(label).mean()))
 
 
-def in_sample_error(table: Table) -> np.ndarray:
-    return table.chosen_error(in_sample_label(table))
-
-
 def per_scene_in_sample(table: Table) -> np.ndarray:
     errors = np.zeros(len(table.names))
     for scene in table.scene_names:
         index = np.flatnonzero(table.scenes == scene)
-        errors[index] = in_sample_error(table.subset(index))
+        part = table.subset(index)
+        errors[index] = part.chosen_error(in_sample_label(part))
     return errors
 
 
-def crucial_accuracy(table: Table, label: np.ndarray, margin: float) -> float | None:
-    crucial = table.gap > margin
-    return float(100 * (label[crucial] == table.label[crucial]).mean()) if crucial.any() else None
-
-
 def bounds(table: Table, crucial_margin: float) -> dict:
-    cnn, sgm = group_means(table, table.err_a), group_means(table, table.err_b)
-    perfect = group_means(table, np.minimum(table.err_a, table.err_b))
+    cnn, sgm = table.per_group(table.err_a), table.per_group(table.err_b)
+    perfect = table.per_group(np.minimum(table.err_a, table.err_b))
     best_single = min(cnn["mean"], sgm["mean"])
+    whole = in_sample_label(table)
     return {
         "oracle_gap_vs_cnn": {g: cnn[g] - perfect[g] for g in cnn},
         "oracle_gap_vs_sgm": {g: sgm[g] - perfect[g] for g in sgm},
         "target_mean": perfect["mean"] + TARGET_GAP_SHARE * (best_single - perfect["mean"]),
-        "depth5_trained_on_test_table": group_means(table, in_sample_error(table)),
-        "depth5_trained_on_test_table_crucial_accuracy": crucial_accuracy(table, in_sample_label(table), crucial_margin),
-        "depth5_trained_on_each_test_scene": group_means(table, per_scene_in_sample(table)),
+        "depth5_trained_on_test_table": table.per_group(table.chosen_error(whole)),
+        "depth5_trained_on_test_table_crucial_accuracy": table.crucial_accuracy(whole, crucial_margin),
+        "depth5_trained_on_each_test_scene": table.per_group(per_scene_in_sample(table)),
     }

@@ -68,13 +68,6 @@ def classifiers() -> dict[str, object]:
     }
 
 
-def per_group(table: Table, values: np.ndarray) -> dict[str, float]:
-    """Mean per augmentation group, and `mean`: the mean of the group means (every weather counts once)."""
-    out = {g: float(values[table.groups == g].mean()) for g in table.group_names}
-    out["mean"] = float(np.mean([out[g] for g in table.group_names]))
-    return out
-
-
 def fold_of(table: Table, view: str) -> np.ndarray:
     return table.scenes if view == "scene" else table.groups
 
@@ -96,9 +89,9 @@ def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) 
     conf_params, _ = choose_confidence(train)
     all_params, _ = choose_selection(train, "x_all")
     trees = TreePair(selection_tree(fit_selection(train, sel_params)), confidence_tree(fit_confidence(train, conf_params)))
-    got = predict(trees, table.x[test_idx])
-    label_all = fit_selection(train, all_params, "x_all").predict(table.x_all[test_idx])
     x = table.x[test_idx]
+    got = predict(trees, x)
+    label_all = fit_selection(train, all_params, "x_all").predict(table.x_all[test_idx])
     confidence_if = np.column_stack([trees.confidence.evaluate(np.column_stack([x, np.full(len(x), label)])) for label in (0, 1)])
     return got.label, got.confidence, label_all, confidence_if, {"selection": sel_params, "confidence": conf_params,
                                                                  "predict_all": all_params}
@@ -136,9 +129,9 @@ def table3(table: Table, by_group: Predictions, by_scene: Predictions) -> dict[s
     """Accuracy per held-out augmentation group (the paper's protocol), and `held_out_scenes`: on unseen scenes."""
     out = {}
     for name, model in classifiers().items():
-        out[name] = per_group(table, 100 * held_out_accuracy(table, model, "group"))
+        out[name] = table.per_group(100 * held_out_accuracy(table, model, "group"))
         out[name]["held_out_scenes"] = float(100 * held_out_accuracy(table, model, "scene").mean())
-    out["DT"] = per_group(table, 100 * (by_group.predstereo_label == table.label))
+    out["DT"] = table.per_group(100 * (by_group.predstereo_label == table.label))
     out["DT"]["held_out_scenes"] = float(100 * (by_scene.predstereo_label == table.label).mean())
     return out
 
@@ -167,7 +160,7 @@ def scheme_labels(table: Table, held_out: Predictions) -> dict[str, np.ndarray]:
 
 def table6(table: Table, held_out: Predictions) -> dict[str, dict[str, float]]:
     labels = scheme_labels(table, held_out)
-    return {scheme: per_group(table, table.chosen_error(labels[scheme])) for scheme in SCHEMES}
+    return {scheme: table.per_group(table.chosen_error(labels[scheme])) for scheme in SCHEMES}
 
 
 def per_scene(table: Table, held_out: Predictions) -> dict[str, dict[str, float | int]]:
@@ -186,12 +179,10 @@ def per_scene(table: Table, held_out: Predictions) -> dict[str, dict[str, float 
 
 
 def selection_figures(table: Table, held_out: Predictions) -> dict[str, float | int | None]:
-    correct = held_out.predstereo_label == table.label
-    crucial = table.gap > CRUCIAL_MARGIN
     return {
-        "selection_accuracy": float(100 * correct.mean()),
-        "crucial_accuracy": float(100 * correct[crucial].mean()) if crucial.any() else None,
-        "crucial_frames": int(crucial.sum()),
+        "selection_accuracy": float(100 * (held_out.predstereo_label == table.label).mean()),
+        "crucial_accuracy": table.crucial_accuracy(held_out.predstereo_label, CRUCIAL_MARGIN),
+        "crucial_frames": int((table.gap > CRUCIAL_MARGIN).sum()),
     }
 
 
@@ -206,6 +197,14 @@ def confidence_per_scheme(table: Table, held_out: Predictions) -> dict[str, floa
     return out
 
 
+def flag_quality(flagged: np.ndarray, deserved: np.ndarray) -> dict[str, int | float | None]:
+    """How many frames `low_conf` flags, and its precision and recall (%) against the frames that deserve it."""
+    hits = int((flagged & deserved).sum())
+    return {"flagged": int(flagged.sum()),
+            "precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
+            "recall": float(100 * hits / deserved.sum()) if deserved.any() else None}
+
+
 def confidence_figures(table: Table, held_out: Predictions, conf_min: int = DEFAULT_CONF_MIN) -> dict:
     """The confidence output against what it claims: 100 minus the error of the algorithm actually chosen.
 
@@ -217,19 +216,19 @@ def confidence_figures(table: Table, held_out: Predictions, conf_min: int = DEFA
     error = np.abs(held_out.predstereo_confidence - actual)
     flagged = held_out.predstereo_confidence < conf_min
     deserved = actual < conf_min
-    hits = int((flagged & deserved).sum())
+    quality = flag_quality(flagged, deserved)
     return {
         "confidence_mae": float(error.mean()),
-        "confidence_mae_per_group": per_group(table, error),
+        "confidence_mae_per_group": table.per_group(error),
         "confidence_mae_per_scheme": confidence_per_scheme(table, held_out),
         "confidence_mae_vs_best": float(np.abs(held_out.predstereo_confidence - table.confidence).mean()),
         "confidence_within_5": float(100 * (error <= 5).mean()),
         "low_conf": {
             "conf_min": conf_min,
-            "flagged": int(flagged.sum()),
+            "flagged": quality["flagged"],
             "deserved": int(deserved.sum()),
-            "precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
-            "recall": float(100 * hits / deserved.sum()) if deserved.any() else None,
+            "precision": quality["precision"],
+            "recall": quality["recall"],
             "chosen_error_flagged": float((100 - actual[flagged]).mean()) if flagged.any() else None,
             "chosen_error_unflagged": float((100 - actual[~flagged]).mean()) if (~flagged).any() else None,
         },
@@ -241,14 +240,8 @@ def low_conf_sweep(table: Table, held_out: Predictions, deserved_below: int = DE
     frames whose chosen algorithm is really below `deserved_below` % confidence."""
     actual = 100.0 - table.chosen_error(held_out.predstereo_label)
     deserved = actual < deserved_below
-    out = []
-    for conf_min in range(0, 101, 5):
-        flagged = held_out.predstereo_confidence < conf_min
-        hits = int((flagged & deserved).sum())
-        out.append({"conf_min": conf_min, "flagged": int(flagged.sum()),
-                    "precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
-                    "recall": float(100 * hits / deserved.sum()) if deserved.any() else None})
-    return out
+    return [{"conf_min": conf_min, **flag_quality(held_out.predstereo_confidence < conf_min, deserved)}
+            for conf_min in range(0, 101, 5)]
 
 
 def feature_use(table: Table) -> dict[str, list[int]]:

@@ -45,6 +45,17 @@ class Table:
     def chosen_error(self, label: np.ndarray) -> np.ndarray:
         return np.where(label == 1, self.err_b, self.err_a)
 
+    def per_group(self, values: np.ndarray) -> dict[str, float]:
+        """Mean per augmentation group, and `mean`: the mean of the group means (every weather counts once)."""
+        out = {g: float(values[self.groups == g].mean()) for g in self.group_names}
+        out["mean"] = float(np.mean([out[g] for g in self.group_names]))
+        return out
+
+    def crucial_accuracy(self, label: np.ndarray, margin: float) -> float | None:
+        """Accuracy (%) on the frames whose two errors are more than `margin` points apart."""
+        crucial = self.gap > margin
+        return float(100 * (label[crucial] == self.label[crucial]).mean()) if crucial.any() else None
+
     def subset(self, index: np.ndarray) -> Table:
         return Table([self.names[i] for i in index], self.groups[index], self.scenes[index], self.x[index], self.x_all[index],
                      self.err_a[index], self.err_b[index], self.label[index], self.confidence[index], self.digest)
