@@ -92,10 +92,15 @@ def missing_tools() -> str | None:
     return None
 
 
+def picks(name: str, proof: Proof) -> bool:
+    """NAME is the proof itself (`divider.control`) or its file (`divider`)."""
+    return proof.name == name or proof.name.startswith(name + ".")
+
+
 def select(names: Sequence[str], quick: bool) -> list[Proof]:
     """The proofs NAMES pick (all without names), only the quick ones with `quick`."""
-    chosen = [p for p in PROOFS if not names or any(p.name == n or p.name.startswith(n + ".") for n in names)]
-    unknown = [n for n in names if not any(p.name == n or p.name.startswith(n + ".") for p in PROOFS)]
+    chosen = [p for p in PROOFS if not names or any(picks(n, p) for n in names)]
+    unknown = [n for n in names if not any(picks(n, p) for p in PROOFS)]
     if unknown:
         raise InputError(f"no such proof: {', '.join(unknown)} (see --list)")
     return [p for p in chosen if p.quick or not quick]
