@@ -74,6 +74,7 @@ PROOFS = (
     Proof("divider.fixed_d6q5", "6/5 bits: quotient = floor(a/b), the finaliser's start pattern (BMC over it)", True),
     Proof("divider.fixed_d4q6", "4/6 bits: as above (BMC over it)", True),
     Proof("divider.control", "24/20 bits (real): done exactly 41 clocks after each start, any legal pattern (k-induction)", True),
+    Proof("predictor", "predictor: valid exactly 20 clocks after each start and never else, busy while one runs (k-induction)", True),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("top_protocol", "top: no tvalid->tready path; APB3 pready/pslverr/reads; reset values, idle after rst (BMC 12)", True),
 )
@@ -145,6 +146,17 @@ def run_sby(config: Path, task: str | None, workdir: Path, name: str) -> Outcome
         workdir.mkdir(parents=True, exist_ok=True)
         (workdir / "logfile.txt").write_text(done.stdout + done.stderr)
     return Outcome(name, status, seconds, workdir / "logfile.txt")
+
+
+def mutated_config(sby: str, source: str, mutated: Path, folder: Path) -> Path:
+    """A copy of formal/SBY, in FOLDER, that reads MUTATED in place of SOURCE (a path as its [files] lists it)."""
+    config = (FORMAL_DIR / sby).read_text()
+    if f"\n{source}\n" not in config:
+        raise InputError(f"{source} is not in {sby}'s [files]")
+    folder.mkdir(parents=True, exist_ok=True)
+    copy = folder / sby
+    copy.write_text(config.replace(f"\n{source}\n", f"\n{Path(source).name} {relative(mutated)}\n"))
+    return copy
 
 
 def check_product_table(path: Path = PRODUCT_MEM) -> bool:

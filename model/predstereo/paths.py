@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -11,6 +12,10 @@ PRODUCT_MEM = INIT_DIR / "product8x8.mem"
 BUILD_DIR = REPO_ROOT / "build"
 
 
+# Set to a folder, the simulations read their RTL from there (the mutation check's mutants).
+RTL_DIR_ENV = "PREDSTEREO_RTL_DIR"
+
+
 def rtl_sources() -> list[Path]:
     """Every RTL file; each simulator elaborates only what the top level instantiates."""
-    return sorted(RTL_DIR.glob("*.v"))
+    return sorted(Path(os.environ.get(RTL_DIR_ENV) or RTL_DIR).glob("*.v"))

@@ -35,11 +35,7 @@ def mutant(tmp_path: Path, sby: str, source: str, old: str, new: str) -> Path:
     assert text.count(old) == 1, f"{old!r} is not unique in {source}"
     copy = tmp_path / Path(source).name
     copy.write_text(text.replace(old, new))
-    config = (formal.FORMAL_DIR / sby).read_text()
-    assert f"\n{source}\n" in config, f"{source} is not in {sby}'s [files]"
-    mutated = tmp_path / sby
-    mutated.write_text(config.replace(f"\n{source}\n", f"\n{copy.name} {copy}\n"))
-    return mutated
+    return formal.mutated_config(sby, source, copy, tmp_path)
 
 
 def run_mutant(config: Path, task: str | None, name: str) -> formal.Outcome:

@@ -13,7 +13,8 @@ from predstereo import regmap
 from predstereo.commands.sim import top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
-from predstereo.sim.bench import cycle
+from predstereo.sim.bench import append_summary, cycle
+from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
 from predstereo.stream import Stream, pack_pair
@@ -24,6 +25,9 @@ from tb_support import run
 from top_env import CONFIDENCE_PASS_LAG, SELECTION_PASS_LAG, FrameItem, RegItem, TopEnv
 
 KINDS = ("random", "mixed", "dark", "black", "white")
+# Simulated time a test may take: about 10x the longest (RandomTrafficTest, ~0.2 ms), so a hang
+# fails in seconds on Verilator (minutes on Icarus) instead of running on.
+TEST_TIMEOUT_MS = 2
 
 
 def random_frame(rng: np.random.Generator, max_pixels: int = 3000) -> Stream:
@@ -48,14 +52,19 @@ def fitted_tree_pair(rng: np.random.Generator, streams: list[Stream]) -> TreePai
 
 
 class FrameSeq(uvm_sequence):
-    def __init__(self, name: str, streams: list[Stream], kinds: list[str] | None = None, idle: float = 0.0, seed: int = 0) -> None:
+    """Frames in order; each gets tvalid gaps with probability `idle`, for a random half of
+    them (every one with `gaps_always`)."""
+
+    def __init__(self, name: str, streams: list[Stream], kinds: list[str] | None = None, idle: float = 0.0, seed: int = 0,
+                 gaps_always: bool = False) -> None:
         super().__init__(name)
         self.streams, self.kinds, self.idle, self.seed = streams, kinds or ["clean"] * len(streams), idle, seed
+        self.gaps_always = gaps_always
 
     async def body(self) -> None:
         rng = np.random.default_rng(self.seed)
         for index, (stream, kind) in enumerate(zip(self.streams, self.kinds, strict=True)):
-            idle = float(rng.choice([0.0, self.idle]))
+            idle = self.idle if self.gaps_always else float(rng.choice([0.0, self.idle]))
             item = FrameItem(f"frame{index}", stream, kind, idle, int(rng.integers(1 << 30)))
             await self.start_item(item)
             await self.finish_item(item)
@@ -90,6 +99,7 @@ class TopTest(uvm_test):
         await self.env.reset()
         await self.scenario()
         await self.env.quiet()
+        self.clocks = cycle()
         self.drop_objection()
 
     async def registers(self, accesses: list[tuple[int, int | None]]) -> list[RegItem]:
@@ -107,8 +117,13 @@ class TopTest(uvm_test):
         matched = self.env.scoreboard.outcome.matched
         assert matched, "no frame was checked"
 
+    def report_phase(self) -> None:
+        latencies = [m.result.cycle - m.frame.last for m in self.env.scoreboard.outcome.matched]
+        append_summary({"test": type(self).__name__, "frames": self.env.axis_driver.frames_sent, "clocks": self.clocks,
+                        "max_latency": max(latencies, default=0), "coverage": self.env.coverage.report()})
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class RandomTrafficTest(TopTest):
     """Random frames with random tvalid gaps, back to back, while new trees and CONF_MIN land at random clocks."""
 
@@ -144,7 +159,7 @@ class RandomTrafficTest(TopTest):
         assert len(coverage.sel_leaves) >= 4, f"too few selection leaves reached: {dict(coverage.sel_leaves)}"
 
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class ProtocolErrorTest(TopTest):
     """Every protocol error, each followed by a clean frame; STATUS shows the sticky bit and clears by W1C."""
 
@@ -173,7 +188,7 @@ class ProtocolErrorTest(TopTest):
         assert flagged == [True, False] * len(PROTOCOL_ERRORS)
 
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class SoftResetTest(TopTest):
     """Soft reset mid-frame and with results pending: the cut frames give no result, later frames are clean."""
 
@@ -200,7 +215,7 @@ class SoftResetTest(TopTest):
         assert len(dropped) >= 2, f"expected frames cut by the soft resets, got {len(dropped)}"
 
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class ThroughputTest(TopTest):
     """Frames longer than the finaliser's run (262+ beats) with a source that never idles: one beat every clock, across frames."""
 
@@ -213,7 +228,7 @@ class ThroughputTest(TopTest):
         assert np.all(np.diff(handshakes) == 1), "the source never idles, so every clock must take a beat"
 
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class PassTimingTest(TopTest):
     """One tree word changes at each clock of a window around a pass's sampling edge, frame
     after frame: every result must match the scoreboard, which reads the banks SELECTION_PASS_LAG
@@ -255,7 +270,7 @@ class PassTimingTest(TopTest):
         assert confidences == {10, 90}, f"the confidence window saw only confidences {confidences}"
 
 
-@pyuvm.test(timeout_time=2000, timeout_unit="ms")
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class LabelFeatureTest(TopTest):
     """Feature 4 in both banks: it reads 0 in the selection pass and the label in the
     confidence pass. The selection root tests it (so it must always go left), the confidence
@@ -286,6 +301,64 @@ class LabelFeatureTest(TopTest):
         assert results == [(1, 90), (0, 10)] * 3, f"labels and confidences {results}"
 
 
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
+class ControlTest(TopTest):
+    """The top's control paths the other tests leave alone: irq follows STATUS.ready while
+    CTRL.irq_enable is set and clears by W1C; CTRL.enable = 0 holds tready low with a frame
+    waiting, which then goes through whole; an unmapped address answers pslverr and reads 0."""
+
+    HELD_CLOCKS = 40
+    BUSY_READS = 12  # APB reads take 2 clocks each: well inside the frame's first beats
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(77)
+        top = cocotb.top
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_IRQ_ENABLE)])
+        await FrameSeq("first", [random_frame(rng, 300)]).start(self.env.frame_seqr)
+        await self.env.quiet()
+        assert int(top.irq.value) == 1, "irq should follow STATUS.ready with irq_enable set"
+        await self.registers([(regmap.STATUS, regmap.STATUS_READY)])
+        assert int(top.irq.value) == 0, "W1C of STATUS.ready should drop irq"
+        await self.registers([(regmap.CTRL, regmap.CTRL_IRQ_ENABLE)])  # enable 0
+        held = cocotb.start_soon(FrameSeq("held", [random_frame(rng, 300)]).start(self.env.frame_seqr))
+        for _ in range(self.HELD_CLOCKS):
+            await FallingEdge(top.clk)
+            assert int(top.s_axis_tready.value) == 0, "tready must stay low while CTRL.enable is 0"
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE)])
+        await held
+        await self.env.quiet()
+        assert int(top.irq.value) == 0, "irq must stay low with irq_enable clear"
+        # STATUS.busy while a frame is open, also in the clocks its source idles.
+        taken = len(self.env.axis_driver.source.handshakes)
+        gappy = cocotb.start_soon(FrameSeq("gappy", [random_frame(rng, 3000)], idle=0.8, gaps_always=True).start(self.env.frame_seqr))
+        while len(self.env.axis_driver.source.handshakes) == taken:  # until the frame's first beat is in
+            await FallingEdge(top.clk)
+        reads = await self.registers([(regmap.STATUS, None)] * self.BUSY_READS)
+        assert all(r.rdata & regmap.STATUS_BUSY for r in reads), f"STATUS mid-frame: {[hex(r.rdata) for r in reads]}"
+        await gappy
+        await self.env.quiet()
+        for address in (0x030, 0x0FC, 0x300, 0xFFC, 0x101):
+            item = (await self.registers([(address, None)]))[0]
+            assert item.error and item.rdata == 0, f"{address:#05x}: pslverr {item.error}, rdata {item.rdata:#x}"
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        assert len(self.env.scoreboard.outcome.matched) == 3
+
+
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top(sim: str) -> None:
     run("predstereo_top", __file__, sim, top_parameters("LUT"))
+
+
+def test_top_gate_level_short() -> None:
+    """Two tests of the regression on the synthesized netlist (make gls runs all of them on both simulators)."""
+    tests, failed = run_gate_level("verilator", ["ProtocolErrorTest", "LabelFeatureTest"])
+    assert (tests, failed) == (2, 0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sim", ["icarus", "verilator"])
+def test_top_gate_level(sim: str) -> None:
+    tests, failed = run_gate_level(sim)
+    assert tests >= 6 and failed == 0

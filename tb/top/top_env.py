@@ -27,6 +27,7 @@ from predstereo.sim.apb import ApbMaster
 from predstereo.sim.axis import StreamSource, never_idle, random_idle
 from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.datapath import LATENCY_LIMIT
+from predstereo.sim.stimulus import PROTOCOL_ERRORS
 from predstereo.sim.top import Result, ResultMonitor
 from predstereo.stream import Stream
 from predstereo.treefiles import read_tree_files
@@ -73,6 +74,7 @@ class RegItem(uvm_sequence_item):
 class SentFrame:
     item: FrameItem
     handshakes: list[int]
+    stalls: int = 0  # clocks a beat waited with tready low
 
     @property
     def first(self) -> int:
@@ -94,15 +96,17 @@ class AxisDriver(uvm_driver):
     def build_phase(self) -> None:
         self.ap = uvm_analysis_port("ap", self)
         self.source = StreamSource(cocotb.top)
+        self.frames_sent = 0
 
     async def run_phase(self) -> None:
         await self.parent.reset_done.wait()
         while True:
             item = await self.seq_item_port.get_next_item()
-            start = len(self.source.handshakes)
+            start, stalls = len(self.source.handshakes), self.source.stall_cycles
             rng = np.random.default_rng(item.seed)
             await self.source.send(item.stream, random_idle(rng, item.idle) if item.idle else never_idle())
-            self.ap.write(SentFrame(item, self.source.handshakes[start:]))
+            self.ap.write(SentFrame(item, self.source.handshakes[start:], self.source.stall_cycles - stalls))
+            self.frames_sent += 1
             self.seq_item_port.item_done()
 
 
@@ -140,6 +144,7 @@ class Matched:
     sel_leaf: int
     conf_leaf: int
     error_kind: str
+    conf_min: int
 
 
 @dataclass
@@ -147,6 +152,7 @@ class Replay:
     matched: list[Matched] = field(default_factory=list)
     dropped: list[SentFrame] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)
+    events: Counter = field(default_factory=Counter)  # (coverpoint, bin): resets and where register writes landed
 
 
 def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result], initial: RegisterModel) -> Replay:
@@ -166,10 +172,12 @@ def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result
     for frame in sorted(frames, key=lambda f: f.last):
         if any(frame.first <= w < frame.last for w in resets):
             out.dropped.append(frame)  # cut by a soft reset: the rest of it was discarded
+            out.events["resets", "soft reset mid-frame"] += 1
             continue
         next_result = pending[0] if pending else None
         if any(frame.last <= w and (next_result is None or w < next_result.cycle) for w in resets):
             out.dropped.append(frame)  # finished, but a soft reset came before its result
+            out.events["resets", "soft reset, result pending"] += 1
             continue
         if next_result is None:
             out.problems.append(f"no result for frame {frame.item.get_name()} (last beat at clock {frame.last})")
@@ -192,9 +200,45 @@ def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result
         latency = result.cycle - frame.last
         if latency > LATENCY_LIMIT:
             out.problems.append(f"{frame.item.get_name()}: latency {latency} > {LATENCY_LIMIT}")
-        out.matched.append(Matched(frame, result, expected, int(sel.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind))
+        out.matched.append(Matched(frame, result, expected, int(sel.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind,
+                                   conf_regs.conf_min))
     out.problems += [f"result with no frame: {r}" for r in pending]
+    out.events.update(register_events(frames, accesses, out.matched))
     return out
+
+
+def register_events(frames: list[SentFrame], accesses: list[Access], matched: list[Matched]) -> Counter:
+    """Where each tree or CONF_MIN write landed: inside a frame, inside a pass window, or between frames."""
+    events: Counter = Counter()
+    windows = [(m.result.cycle - SELECTION_PASS_LAG - 3, m.result.cycle) for m in matched]
+    for access in accesses:
+        if regmap.SEL_NODE <= access.address < regmap.CONF_LEAF + 4 * 32:
+            target = "tree write"
+        elif access.address == regmap.CONF_MIN:
+            target = "CONF_MIN write"
+        else:
+            continue
+        if any(lo <= access.cycle <= hi for lo, hi in windows):
+            events[target, "in a pass window"] += 1
+        elif any(f.first <= access.cycle <= f.last for f in frames):
+            events[target, "mid-frame"] += 1
+        else:
+            events[target, "between frames"] += 1
+    return events
+
+
+# Functional coverage of the top: every bin declared, so a bin no test reaches shows as 0.
+COVER_BINS = {
+    "frame size": ("1 beat", f"2 to {FINALISER_BEATS - 1} beats", f">= {FINALISER_BEATS} beats"),
+    "frame kind": ("clean", *PROTOCOL_ERRORS),
+    "source gaps": ("none", "random"),
+    "sink back-pressure": ("never", "stalled"),
+    "label": ("0 (CNN)", "1 (SGM)"),
+    "low_conf": ("0", "1", "confidence == CONF_MIN"),
+    "resets": ("rst at start", "soft reset mid-frame", "soft reset, result pending"),
+    "tree write": ("between frames", "mid-frame", "in a pass window"),
+    "CONF_MIN write": ("between frames", "mid-frame", "in a pass window"),
+}
 
 
 class Coverage(uvm_subscriber):
@@ -203,7 +247,8 @@ class Coverage(uvm_subscriber):
         self.conf_leaves: Counter = Counter()
         self.labels: Counter = Counter()
         self.kinds: Counter = Counter()
-        self.sizes: Counter = Counter()
+        self.bins: dict[str, Counter] = {point: Counter() for point in COVER_BINS}
+        self.bins["resets"]["rst at start"] += 1  # every test begins with one (TopEnv.reset)
 
     def write(self, matched: Matched) -> None:
         self.sel_leaves[matched.sel_leaf] += 1
@@ -211,12 +256,26 @@ class Coverage(uvm_subscriber):
         self.labels[matched.result.label] += 1
         self.kinds[matched.error_kind] += 1
         beats = len(matched.frame.item.stream)
-        short = FINALISER_BEATS
-        self.sizes["1 beat" if beats == 1 else f"< {short} beats" if beats < short else f">= {short} beats"] += 1
+        size = COVER_BINS["frame size"]
+        self.bins["frame size"][size[0] if beats == 1 else size[1] if beats < FINALISER_BEATS else size[2]] += 1
+        self.bins["frame kind"][matched.error_kind] += 1
+        self.bins["source gaps"]["random" if matched.frame.item.idle else "none"] += 1
+        self.bins["sink back-pressure"]["stalled" if matched.frame.stalls else "never"] += 1
+        self.bins["label"][COVER_BINS["label"][matched.result.label]] += 1
+        self.bins["low_conf"][str(int(matched.result.low_conf))] += 1
+        if matched.result.confidence == matched.conf_min:
+            self.bins["low_conf"]["confidence == CONF_MIN"] += 1
+
+    def add_events(self, events: Counter) -> None:
+        for (point, name), count in events.items():
+            self.bins[point][name] += count
+
+    def report(self) -> dict[str, dict[str, int]]:
+        return {point: {name: int(self.bins[point][name]) for name in names} for point, names in COVER_BINS.items()}
 
     def report_phase(self) -> None:
         self.logger.info(f"coverage: {len(self.sel_leaves)} selection leaves, {len(self.conf_leaves)} confidence leaves, "
-                         f"labels {dict(self.labels)}, kinds {dict(self.kinds)}, sizes {dict(self.sizes)}")
+                         f"labels {dict(self.labels)}, kinds {dict(self.kinds)}, bins {self.report()}")
 
 
 class Scoreboard(uvm_component):
@@ -240,6 +299,7 @@ class Scoreboard(uvm_component):
         self.outcome = replay(frames, accesses, results, RegisterModel.at_reset(read_tree_files(INIT_DIR)))
         for matched in self.outcome.matched:
             self.cov_ap.write(matched)
+        self.parent.coverage.add_events(self.outcome.events)
         self.logger.info(f"scoreboard: {len(frames)} frames, {len(results)} results, {len(self.outcome.matched)} matched, "
                          f"{len(self.outcome.dropped)} dropped by soft reset, {len(accesses)} register writes")
         assert not self.outcome.problems, "\n".join(self.outcome.problems[:10])

@@ -14,7 +14,7 @@ from ..errors import InputError
 from ..features import stream_features
 from ..paths import BUILD_DIR, INIT_DIR, PRODUCT_MEM
 from ..predictor import DEFAULT_CONF_MIN, predict
-from ..sim.runner import SIMULATORS, build_dir_for, check_simulator, run_bench, waves_requested
+from ..sim.runner import SIMULATORS, build_dir_for, check_simulator, locked, run_bench, waves_requested
 from ..sim.top_run import INPUT_ENV, OUTPUT_ENV, TREE_ENV
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
@@ -47,23 +47,24 @@ def top_parameters(squarer: str) -> dict[str, object]:
 
 def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squarer: str) -> dict:
     work = BUILD_DIR / "run"
-    work.mkdir(parents=True, exist_ok=True)
-    beats_file, report_file = work / "input.npz", work / "report.json"
-    np.savez(beats_file, beats=beats, last=last)
-    report_file.unlink(missing_ok=True)
-    params = top_parameters(squarer)
-    folder = build_dir_for(TOP, sim, params, waves_requested())
-    try:
-        run_bench(TOP, "predstereo.sim.top_run", Path(__file__).parent, sim, parameters=params,
-                  extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
-                  quiet=True)
-    except (SystemExit, RuntimeError) as error:
-        raise InputError(f"the {sim} simulation failed ({error}); see {folder / 'sim.log'}") from None
-    if waves_requested():
-        print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)
-    if not report_file.exists():
-        raise InputError(f"the {sim} simulation wrote no report; see {folder / 'sim.log'}")
-    return json.loads(report_file.read_text())
+    with locked(work):  # one run at a time uses its input and report files
+        work.mkdir(parents=True, exist_ok=True)
+        beats_file, report_file = work / "input.npz", work / "report.json"
+        np.savez(beats_file, beats=beats, last=last)
+        report_file.unlink(missing_ok=True)
+        params = top_parameters(squarer)
+        folder = build_dir_for(TOP, sim, params, waves_requested())
+        try:
+            run_bench(TOP, "predstereo.sim.top_run", Path(__file__).parent, sim, parameters=params,
+                      extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
+                      quiet=True)
+        except (SystemExit, RuntimeError) as error:
+            raise InputError(f"the {sim} simulation failed ({error}); see {folder / 'sim.log'}") from None
+        if waves_requested():
+            print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)
+        if not report_file.exists():
+            raise InputError(f"the {sim} simulation wrote no report; see {folder / 'sim.log'}")
+        return json.loads(report_file.read_text())
 
 
 def run(args: argparse.Namespace) -> int:

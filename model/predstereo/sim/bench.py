@@ -20,6 +20,15 @@ from cocotb.triggers import FallingEdge
 from .runner import CLOCK_PERIOD_NS
 
 PARAMS_ENV = "PREDSTEREO_PARAMS"
+# Set to a file, a bench appends one JSON line per test to it (frames, clocks, coverage bins).
+SUMMARY_ENV = "PREDSTEREO_SUMMARY"
+
+
+def append_summary(entry: dict[str, Any]) -> None:
+    path = os.environ.get(SUMMARY_ENV, "")
+    if path:
+        with open(path, "a") as summary:
+            summary.write(json.dumps(entry) + "\n")
 
 
 def bench_params() -> dict[str, Any]:

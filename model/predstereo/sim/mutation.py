@@ -1,0 +1,443 @@
+"""`make mutation`: single-point mutants of the RTL, each of which the regression
+or a proof must catch.
+
+    python -m predstereo.sim.mutation [--list] [NAME ...]
+
+Each mutant changes one place in one RTL file (an operator, a compare, a
+mask bit, a reset term, a constant) in a copy of rtl/. The benches that
+exercise that file run on the copy with Verilator (stopping at the first
+failure); if every one passes, the proofs that read the file run on it. A
+mutant neither catches is a survivor: a missing test. The kill rate goes to
+reports/mutation.md and reports/mutation.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from tqdm import tqdm
+
+from ..errors import InputError
+from ..paths import BUILD_DIR, REPO_ROOT, RTL_DIR, RTL_DIR_ENV
+
+WORK_DIR = BUILD_DIR / "mutation"
+BENCH_TIMEOUT_S = 900
+REPORT_DIR = REPO_ROOT / "reports"
+
+TOP = "tb/top/test_top.py::test_top[verilator]"
+DATAPATH = "tb/datapath/test_datapath.py::test_datapath[SERIAL-verilator]"
+DATAPATH_LUT = "tb/datapath/test_datapath.py::test_datapath[LUT-verilator]"
+OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
+# The benches and proofs that read each RTL file, cheapest first.
+CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "predstereo_dark_detect.v": (("tb/dark_detect/test_dark_detect.py::test_dark_detect[verilator]",), ("dark_detect",)),
+    "predstereo_adder_tree.v": (("tb/adder_tree",), ("adder_tree.channel_default", "adder_tree.popcount_default")),
+    "predstereo_line_decode.v": (("tb/line_decode/test_line_decode.py::test_line_decode[verilator]", DATAPATH), ()),
+    "predstereo_line_stats.v": ((DATAPATH,), ()),
+    "predstereo_squarer.v": (("tb/squarer",), ("squarer.mul", "squarer.control")),
+    "predstereo_divider.v": (("tb/divider",), ("divider.free_d4q4", "divider.control")),
+    "predstereo_weight.v": ((DATAPATH,), ()),
+    "predstereo_frame_acc.v": ((DATAPATH, OVERFLOW), ()),
+    "predstereo_finaliser.v": ((DATAPATH,), ()),
+    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, TOP), ()),
+    "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
+    "predstereo_predictor.v": ((TOP,), ()),
+    "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
+    "predstereo_top.v": ((TOP,), ("top_protocol",)),
+}
+
+
+@dataclass(frozen=True)
+class Mutant:
+    name: str
+    file: str  # in rtl/
+    old: str  # unique in the file
+    new: str
+    fault: str  # what a designer could have got wrong
+
+
+MUTANTS: tuple[Mutant, ...] = (
+    Mutant(
+        "dark_or_and",
+        "predstereo_dark_detect.v",
+        "red_upper[p*4 +: 4] | green_upper",
+        "red_upper[p*4 +: 4] & green_upper",
+        "operator flipped: | to &",
+    ),
+    Mutant(
+        "dark_ignores_mask",
+        "predstereo_dark_detect.v",
+        "assign dark[p] = slot_valid[p] && ",
+        "assign dark[p] = ",
+        "the slot mask dropped from the dark test",
+    ),
+    Mutant(
+        "adder_tree_odd_operand",
+        "predstereo_adder_tree.v",
+        "sums[k*WIDTH +: WIDTH] = {1'b0, below[(2*k)*PREV_WIDTH +: PREV_WIDTH]};",
+        "sums[k*WIDTH +: WIDTH] = {WIDTH{1'b0}};",
+        "the odd operand out of a level dropped",
+    ),
+    Mutant(
+        "adder_tree_pipe_bit",
+        "predstereo_adder_tree.v",
+        "if (PIPE_MASK[lvl]) begin : g_reg",
+        "if (PIPE_MASK[lvl] && lvl != 1) begin : g_reg",
+        "a pipeline register the latency count relies on left out",
+    ),
+    Mutant(
+        "decode_range_low",
+        "predstereo_line_decode.v",
+        "(v >= low) && (v <= high)",
+        "(v > low) && (v <= high)",
+        "`>=` swapped for `>` in the slot mask",
+    ),
+    Mutant(
+        "decode_eof_agree",
+        "predstereo_line_decode.v",
+        "(eof_l == eof_r) && (eof_l == last)",
+        "(eof_l == last)",
+        "left/right end-of-frame agreement no longer checked",
+    ),
+    Mutant(
+        "decode_count_agree",
+        "predstereo_line_decode.v",
+        "agree_q    <= (count_l == count_r);",
+        "agree_q    <= 1'b1;",
+        "left/right pixel-count agreement no longer checked",
+    ),
+    Mutant(
+        "stats_green_from_red",
+        "predstereo_line_stats.v",
+        "assign green_upper[p*4 +: 4] = channels[1*CHANNEL_BITS + p*8 + 4 +: 4];",
+        "assign green_upper[p*4 +: 4] = channels[0*CHANNEL_BITS + p*8 + 4 +: 4];",
+        "the dark test reads red where green belongs (a channel index wrong)",
+    ),
+    Mutant(
+        "stats_upper_nibble",
+        "predstereo_line_stats.v",
+        "assign blue_upper[p*4 +: 4]  = channels[2*CHANNEL_BITS + p*8 + 4 +: 4];",
+        "assign blue_upper[p*4 +: 4]  = channels[2*CHANNEL_BITS + p*8 + 3 +: 4];",
+        "the dark nibble one bit low",
+    ),
+    Mutant(
+        "squarer_mul_operand",
+        "predstereo_squarer.v",
+        "square_q <= operand_q * operand_q;",
+        "square_q <= operand_q * {operand_q[15:1], 1'b0};",
+        "a bit of the multiplier operand cleared",
+    ),
+    Mutant(
+        "squarer_serial_carry",
+        "predstereo_squarer.v",
+        "carry_q    <= low_sum[16];",
+        "carry_q    <= 1'b0;",
+        "the serial squarer's carry between halves dropped",
+    ),
+    Mutant(
+        "squarer_lut_shift",
+        "predstereo_squarer.v",
+        "partial_q + {7'd0, product, 9'd0}",
+        "partial_q + {8'd0, product, 8'd0}",
+        "a partial product shifted one place",
+    ),
+    Mutant(
+        "divider_trial",
+        "predstereo_divider.v",
+        "trial_q <= {1'b0, remainder_q} - {1'b0, operand_q};",
+        "trial_q <= {1'b0, remainder_q} - {1'b0, operand_q} - 1'b1;",
+        "the trial subtraction off by one",
+    ),
+    Mutant(
+        "divider_count",
+        "predstereo_divider.v",
+        "count_q    <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 1'b1;",
+        "count_q    <= QUOTIENT_WIDTH[COUNT_WIDTH-1:0] - 2'd2;",
+        "one quotient bit too few",
+    ),
+    Mutant(
+        "weight_restart",
+        "predstereo_weight.v",
+        "if (rst || (load && restart)) sum_q <= 40'd0;",
+        "if (rst) sum_q <= 40'd0;",
+        "the weighted sum never restarts",
+    ),
+    Mutant(
+        "weight_shift",
+        "predstereo_weight.v",
+        "weight_q  <= load ? weight : (weight_q >> 1);",
+        "weight_q  <= load ? weight : (weight_q >> 2);",
+        "the weight shifted two places a clock",
+    ),
+    Mutant(
+        "acc_base",
+        "predstereo_frame_acc.v",
+        "snap_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] - base_q[LSB +: WIDTH];",
+        "snap_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH];",
+        "the running total's base not subtracted",
+    ),
+    Mutant(
+        "acc_proto_sticky",
+        "predstereo_frame_acc.v",
+        "proto_q    <= (proto_q && !ready_q) || (gate_valid_q && gate_proto_q);",
+        "proto_q    <= (gate_valid_q && gate_proto_q);",
+        "a protocol error forgotten at the next line",
+    ),
+    Mutant(
+        "acc_overflow_reset",
+        "predstereo_frame_acc.v",
+        "if (count_end)                            raw_overflow_q <= 1'b0;",
+        "if (1'b0)                                 raw_overflow_q <= 1'b0;",
+        "the pixel-count overflow never cleared",
+    ),
+    Mutant(
+        "finaliser_no_pixels",
+        "predstereo_finaliser.v",
+        "result_q      <= no_pixels_q ? {QUOTIENT_WIDTH{1'b0}} : div_quotient;",
+        "result_q      <= div_quotient;",
+        "an empty frame's quotient not forced to 0",
+    ),
+    Mutant(
+        "finaliser_dark_right",
+        "predstereo_finaliser.v",
+        "to_dark_r_q  <= div_done && (step_q == 3'd4);",
+        "to_dark_r_q  <= div_done && (step_q == 3'd0);",
+        "the right dark share taken from the left division",
+    ),
+    Mutant(
+        "datapath_ready_last",
+        "predstereo_datapath.v",
+        "(pending_kept == 2'd0 && finaliser_free_next)",
+        "(pending_kept == 2'd0)",
+        "tready ignores a busy finaliser",
+    ),
+    Mutant(
+        "datapath_busy",
+        "predstereo_datapath.v",
+        "assign busy             = frame_open_q || ",
+        "assign busy             = ",
+        "STATUS.busy ignores an open frame",
+    ),
+    Mutant(
+        "tree_compare",
+        "predstereo_tree.v",
+        "go_right_q[i] <= difference[FEATURE_WIDTH];",
+        "go_right_q[i] <= ~difference[FEATURE_WIDTH];",
+        "`<=` swapped for `>` in the node compare",
+    ),
+    Mutant("tree_feature_range", "predstereo_tree.v", "(feature <= 3'd4)", "(feature <= 3'd3)", "feature 4 (the label) read as 0"),
+    Mutant(
+        "tree_child",
+        "predstereo_tree.v",
+        "g_level[depth+1].value[(2*n+1)*LEAF_WIDTH +: LEAF_WIDTH];",
+        "g_level[depth+1].value[(2*n)*LEAF_WIDTH +: LEAF_WIDTH];",
+        "the right child's leaf taken from the left",
+    ),
+    Mutant(
+        "predictor_low_conf",
+        "predstereo_predictor.v",
+        "low_conf_q   <= (leaf_value < conf_min_q);",
+        "low_conf_q   <= (leaf_value <= conf_min_q);",
+        "`<` swapped for `<=` in the low_conf compare",
+    ),
+    Mutant(
+        "predictor_conf_min_late", "predstereo_predictor.v", "conf_min_q <= conf_min;", "conf_min_q <= 8'd50;", "CONF_MIN register ignored"
+    ),
+    Mutant(
+        "predictor_label_feature",
+        "predstereo_predictor.v",
+        "feature4_q <= sel_result && leaf_value[0];",
+        "feature4_q <= leaf_value[0];",
+        "the label feature leaks into the next selection pass",
+    ),
+    Mutant(
+        "regs_conf_min_reset",
+        "predstereo_regs.v",
+        "conf_min_q       <= 8'd50;",
+        "conf_min_q       <= 8'd51;",
+        "CONF_MIN's reset value wrong",
+    ),
+    Mutant(
+        "regs_decode_edge",
+        "predstereo_regs.v",
+        "(word >= 10'd96)  && (word <= 10'd127)",
+        "(word >= 10'd96)  && (word <= 10'd126)",
+        "the last selection leaf unmapped",
+    ),
+    Mutant(
+        "regs_w1c",
+        "predstereo_regs.v",
+        "proto_q    <= (result_valid && result_proto_error) || (proto_q && !clear_proto);",
+        "proto_q    <= (result_valid && result_proto_error) || proto_q;",
+        "STATUS.proto_error no longer clears by W1C",
+    ),
+    Mutant(
+        "regs_frame_count_reset",
+        "predstereo_regs.v",
+        "      frame_count_q <= 32'd0;\n",
+        "",
+        "a reset term dropped: FRAME_COUNT survives a soft reset",
+    ),
+    Mutant(
+        "top_drop_discard",
+        "predstereo_top.v",
+        "    drop_q    <= discard_kept && !resetting_next;",
+        "    drop_q    <= 1'b0;",
+        "the rest of a frame cut by a soft reset is passed on, not dropped",
+    ),
+    Mutant(
+        "top_valid_reset",
+        "predstereo_top.v",
+        "if (block_reset_q || soft_reset) valid_q <= 1'b0;",
+        "if (block_reset_q) valid_q <= 1'b0;",
+        "a reset term dropped: a result in flight at a soft reset comes out",
+    ),
+    Mutant(
+        "top_error_or",
+        "predstereo_top.v",
+        "if (pred_valid) error_q <= proto_q || overflow_q;",
+        "if (pred_valid) error_q <= proto_q;",
+        "an overflowed frame not flagged as an error",
+    ),
+)
+
+
+def mutants() -> list[Mutant]:
+    return list(MUTANTS)
+
+
+def apply(mutant: Mutant, folder: Path) -> Path:
+    """A copy of rtl/ in FOLDER/rtl with the mutant applied; raises when its text is not there exactly once."""
+    text = (RTL_DIR / mutant.file).read_text()
+    if text.count(mutant.old) != 1:
+        raise InputError(f"mutant {mutant.name}: its text occurs {text.count(mutant.old)} times in {mutant.file}, not once")
+    rtl = folder / "rtl"
+    if rtl.exists():
+        shutil.rmtree(rtl)
+    shutil.copytree(RTL_DIR, rtl)
+    (rtl / mutant.file).write_text(text.replace(mutant.old, mutant.new))
+    return rtl
+
+
+@dataclass
+class Verdict:
+    name: str
+    file: str
+    fault: str
+    killed: bool
+    killed_by: str
+    seconds: float
+
+
+def run_benches(rtl: Path, benches: Sequence[str], log: Path) -> str | None:
+    """The first bench that fails on the mutant, or None."""
+    env = dict(os.environ, **{RTL_DIR_ENV: str(rtl)})
+    for bench in benches:
+        command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-k", "verilator", bench]
+        try:
+            done = subprocess.run(command, cwd=REPO_ROOT, env=env, capture_output=True, text=True, timeout=BENCH_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            # The benches' own simulated-time limits fail a hang well before this.
+            with log.open("a") as out:
+                out.write(f"==== {bench}: no verdict in {BENCH_TIMEOUT_S} s\n")
+            return f"{bench} (hung)"
+        with log.open("a") as out:
+            out.write(f"==== {bench}: exit {done.returncode}\n{done.stdout[-6000:]}\n{done.stderr[-3000:]}\n")
+        if done.returncode not in (0, 5):  # 5: nothing collected (not a kill)
+            return bench
+    return None
+
+
+def run_proofs(mutant: Mutant, rtl: Path, proofs: Sequence[str], folder: Path) -> str | None:
+    from .. import formal
+
+    if not proofs or formal.missing_tools() is not None:
+        return None
+    for proof in formal.select(list(proofs), quick=False):
+        config = formal.mutated_config(proof.sby, f"rtl/{mutant.file}", rtl / mutant.file, folder / "formal")
+        outcome = formal.run_sby(config, proof.task, folder / "formal" / proof.name.replace(".", "_"), proof.name)
+        if outcome.status != "PASS":
+            return f"proof {proof.name} ({outcome.status})"
+    return None
+
+
+def judge(mutant: Mutant) -> Verdict:
+    folder = WORK_DIR / mutant.name
+    folder.mkdir(parents=True, exist_ok=True)
+    log = folder / "log.txt"
+    log.write_text(f"{mutant.file}: {mutant.old!r} -> {mutant.new!r}\n")
+    begin = time.monotonic()
+    rtl = apply(mutant, folder)
+    benches, proofs = CHECKS[mutant.file]
+    caught = run_benches(rtl, benches, log)
+    caught = f"bench {caught}" if caught else run_proofs(mutant, rtl, proofs, folder)
+    return Verdict(mutant.name, mutant.file, mutant.fault, caught is not None, caught or "", round(time.monotonic() - begin, 1))
+
+
+def write_reports(verdicts: Sequence[Verdict]) -> None:
+    killed = sum(v.killed for v in verdicts)
+    REPORT_DIR.mkdir(exist_ok=True)
+    data = {
+        "total": len(verdicts),
+        "killed": killed,
+        "survivors": [v.name for v in verdicts if not v.killed],
+        "mutants": [asdict(v) for v in verdicts],
+    }
+    (REPORT_DIR / "mutation.json").write_text(json.dumps(data, indent=2) + "\n")
+    lines = [
+        "# Mutation check",
+        "",
+        "Generated by `make mutation` (model/predstereo/sim/mutation.py): one single-point change of the RTL",
+        "per mutant, run through the Verilator benches that read the file, then the proofs that read it.",
+        "",
+        f"**{killed} of {len(verdicts)} killed** ({100.0 * killed / max(1, len(verdicts)):.0f} %).",
+        "",
+        "| mutant | file | fault | caught by | seconds |",
+        "|---|---|---|---|---|",
+    ]
+    lines += [f"| {v.name} | {v.file} | {v.fault} | {v.killed_by or '**survived**'} | {v.seconds:.0f} |" for v in verdicts]
+    (REPORT_DIR / "mutation.md").write_text("\n".join(lines) + "\n")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m predstereo.sim.mutation", description="Single-point RTL mutants against the regression and the proofs."
+    )
+    parser.add_argument("names", nargs="*", help="mutants to run (all by default)")
+    parser.add_argument("--list", action="store_true", help="list the mutants")
+    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        chosen = [m for m in mutants() if not args.names or m.name in args.names]
+        unknown = set(args.names) - {m.name for m in chosen}
+        if unknown:
+            raise InputError(f"no such mutant: {', '.join(sorted(unknown))} (see --list)")
+        if args.list:
+            for m in chosen:
+                print(f"{m.name:26} {m.file:28} {m.fault}")
+            return 0
+        verdicts = []
+        for mutant in tqdm(chosen, desc="mutants", unit="mutant"):
+            verdict = judge(mutant)
+            tqdm.write(f"{mutant.name}: {'killed by ' + verdict.killed_by if verdict.killed else 'SURVIVED'} ({verdict.seconds:.0f} s)")
+            verdicts.append(verdict)
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    if not args.names:
+        write_reports(verdicts)
+    killed = sum(v.killed for v in verdicts)
+    print(f"{killed} of {len(verdicts)} mutants killed")
+    return 0 if killed == len(verdicts) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,67 @@
+"""The verification flows' own machinery: mutants that still apply, the mutation
+harness killing one, and the coverage flow on one small bench."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from predstereo.paths import REPO_ROOT, RTL_DIR
+from predstereo.sim import coverage, mutation
+from predstereo.sim.runner import COVERAGE_ENV
+
+
+@pytest.mark.parametrize("mutant", mutation.MUTANTS, ids=[m.name for m in mutation.MUTANTS])
+def test_mutant_applies_once(mutant: mutation.Mutant, tmp_path: Path):
+    """A mutant whose text is gone (the RTL moved on) would count as a kill of nothing."""
+    assert mutant.file in mutation.CHECKS, f"no benches listed for {mutant.file}"
+    rtl = mutation.apply(mutant, tmp_path)
+    assert (rtl / mutant.file).read_text() != (RTL_DIR / mutant.file).read_text()
+
+
+def test_every_checked_file_is_rtl():
+    assert set(mutation.CHECKS) <= {p.name for p in RTL_DIR.glob("*.v")}
+
+
+def test_a_mutant_is_killed(monkeypatch: pytest.MonkeyPatch, tmp_path: Path):
+    """The whole harness on one cheap mutant: the dark test without its slot mask fails the dark_detect bench."""
+    monkeypatch.setattr(mutation, "WORK_DIR", tmp_path)
+    mutant = next(m for m in mutation.MUTANTS if m.name == "dark_ignores_mask")
+    verdict = mutation.judge(mutant)
+    assert verdict.killed and "dark_detect" in verdict.killed_by, (tmp_path / mutant.name / "log.txt").read_text()[-2000:]
+
+
+def test_coverage_record_parsing(tmp_path: Path):
+    merged = tmp_path / "merged.dat"
+    source = RTL_DIR / "predstereo_dark_detect.v"
+    line = "C '\x01t\x02line\x01page\x02v_line/predstereo_dark_detect\x01f\x02{f}\x01l\x0221\x01n\x023\x01o\x02block\x01h\x02TOP.x' {n}\n"
+    toggle = ("C '\x01t\x02toggle\x01page\x02v_toggle/predstereo_dark_detect\x01f\x02{f}\x01l\x0214"
+              "\x01o\x02dark[{b}]:0->1\x01h\x02TOP.x' {n}\n")
+    merged.write_text("# SystemC::Coverage-3\n" + line.format(f=source, n=4) + toggle.format(f=source, b=0, n=2)
+                      + toggle.format(f=source, b=1, n=0) + toggle.format(f="/elsewhere/tb.v", b=0, n=0))
+    summary = coverage.summarize(coverage.read_points(merged))
+    tallies = summary.per_file["rtl/predstereo_dark_detect.v"]
+    assert (tallies["line"].points, tallies["line"].hit) == (1, 1)
+    assert (tallies["toggle"].points, tallies["toggle"].hit) == (2, 1)
+    assert [h.name for h in summary.holes] == ["dark[1]:0->1"]
+
+
+@pytest.mark.skipif(coverage.shutil.which("verilator_coverage", path=coverage.SYSTEM_PATH) is None,
+                    reason=f"verilator_coverage missing ({coverage.INSTALL_HINT})")
+def test_coverage_of_one_bench(tmp_path: Path):
+    """A coverage build of the register-file bench writes data that verilator_coverage merges and this module reads."""
+    env = dict(os.environ, **{COVERAGE_ENV: str(tmp_path / "data")})
+    bench = "tb/regs/test_regs.py::test_regs[verilator]"
+    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", bench], cwd=REPO_ROOT, env=env,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-2000:]
+    coverage.merge(tmp_path / "data", tmp_path / "merged.dat", tmp_path / "cov.info")
+    assert "SF:" in (tmp_path / "cov.info").read_text()
+    summary = coverage.summarize(coverage.read_points(tmp_path / "merged.dat"))
+    assert set(summary.per_file) == {"rtl/predstereo_regs.v"}, "only the bench's own module was built"
+    tallies = summary.per_file["rtl/predstereo_regs.v"]
+    assert tallies["line"].points > 0 and tallies["toggle"].points > 0
+    assert tallies["line"].pct == 100.0, [h for h in summary.holes if h.kind == "line"]
