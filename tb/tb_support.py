@@ -12,7 +12,7 @@ from predstereo.sim.bench import PARAMS_ENV
 from predstereo.sim.runner import run_bench
 
 # Knobs that steer the Python side of a bench only, never the RTL.
-BENCH_ONLY = {"FULL_KINDS", "STRIDE"}
+BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP"}
 
 
 def with_product_table(params: dict[str, Any], mode: str) -> dict[str, Any]:

@@ -13,7 +13,7 @@ from predstereo import regmap
 from predstereo.commands.sim import top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
-from predstereo.sim.bench import append_summary, cycle
+from predstereo.sim.bench import append_summary, bench_params, cycle
 from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
@@ -271,11 +271,38 @@ class PassTimingTest(TopTest):
 
 
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
+class SoftResetEdgeTest(TopTest):
+    """A soft reset at each clock of a window around the clock a frame's result leaves: before
+    it, the result is dropped; after it, the result comes out. The window must see both, so a
+    result that slips out in the soft reset's own clock cannot pass."""
+
+    SWEEP = range(-4, 3)
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(78)
+        for offset in self.SWEEP:
+            stream = pack_pair(*(random_image(rng, 30, 30, "random") for _ in range(2)))
+            await FrameSeq("frame", [stream]).start(self.env.frame_seqr)
+            edge = self.env.axis_driver.source.handshakes[-1] + PassTimingTest.TOP_LATENCY
+            while cycle() < edge + offset - 2:  # an APB write is logged two falling edges after it starts
+                await FallingEdge(cocotb.top.clk)
+            await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)])
+            await self.env.quiet()
+
+    def check_phase(self) -> None:
+        outcome = self.env.scoreboard.outcome
+        assert outcome.matched and outcome.dropped, f"{len(outcome.matched)} results, {len(outcome.dropped)} dropped"
+        assert len(outcome.matched) + len(outcome.dropped) == len(self.SWEEP)
+
+
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class LabelFeatureTest(TopTest):
     """Feature 4 in both banks: it reads 0 in the selection pass and the label in the
     confidence pass. The selection root tests it (so it must always go left), the confidence
-    root tests it too (label 0: 10, label 1: 90); frames alternate between labels, so a
-    selection pass that saw the previous frame's label would go right and give the wrong one."""
+    root tests it too (label 0: 11, label 1: 91); frames alternate between labels, so a
+    selection pass that saw the previous frame's label would go right and give the wrong one.
+    The confidences are odd: a label register that followed the tree's output outside pass 1's
+    end would read bit 0 of the last confidence (1) in the next selection pass."""
 
     BRIGHT = 100_000  # B_L threshold between the dark and the random frames
 
@@ -289,7 +316,7 @@ class LabelFeatureTest(TopTest):
         sel += [(regmap.SEL_LEAF + 4 * j, int(j >= 8)) for j in range(32)]
         conf = [(regmap.CONF_NODE + 4 * i, 0) for i in range(31)]
         conf[0] = (regmap.CONF_NODE, 4 << 20)
-        conf += [(regmap.CONF_LEAF + 4 * j, 90 if j >= 16 else 10) for j in range(32)]
+        conf += [(regmap.CONF_LEAF + 4 * j, 91 if j >= 16 else 11) for j in range(32)]
         await self.registers(sel + conf)
         kinds = ["random", "dark"] * 3
         streams = [pack_pair(*(random_image(rng, 40, 30, kind) for _ in range(2))) for kind in kinds]
@@ -298,7 +325,7 @@ class LabelFeatureTest(TopTest):
     def check_phase(self) -> None:
         super().check_phase()
         results = [(m.result.label, m.result.confidence) for m in self.env.scoreboard.outcome.matched]
-        assert results == [(1, 90), (0, 10)] * 3, f"labels and confidences {results}"
+        assert results == [(1, 91), (0, 11)] * 3, f"labels and confidences {results}"
 
 
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
@@ -346,9 +373,34 @@ class ControlTest(TopTest):
         assert len(self.env.scoreboard.outcome.matched) == 3
 
 
+@pyuvm.test(timeout_time=20, timeout_unit="ms", skip=not bench_params().get("SLOW_TOP"))
+class OverflowTest(TopTest):
+    """A frame of more than 2^24 pixels, the most N counts (SPEC 3): result_error and
+    STATUS.overflow set, and the next frame clean. About 800,000 beats, so it runs only
+    in test_top_overflow (-m slow; the datapath's 10-bit bench covers the same logic fast)."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(79)
+        side = 4097  # 4097 x 4097 = 16,785,409 pixels > 2^24 - 1
+        big = np.full((side, side, 3), 40, np.uint8)
+        await FrameSeq("frames", [pack_pair(big, big), random_frame(rng, 300)]).start(self.env.frame_seqr)
+        await self.env.quiet()
+        status = await self.read(regmap.STATUS)
+        assert status & regmap.STATUS_OVERFLOW, f"STATUS {status:#x}"
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        assert [m.result.error for m in self.env.scoreboard.outcome.matched] == [True, False]
+
+
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top(sim: str) -> None:
     run("predstereo_top", __file__, sim, top_parameters("LUT"))
+
+
+@pytest.mark.slow
+def test_top_overflow() -> None:
+    run("predstereo_top", __file__, "verilator", {**top_parameters("LUT"), "SLOW_TOP": 1}, testcase=["OverflowTest"])
 
 
 def test_top_gate_level_short() -> None:

@@ -34,6 +34,7 @@ BENCH_TIMEOUT_S = 900
 REPORT_DIR = REPO_ROOT / "reports"
 
 TOP = "tb/top/test_top.py::test_top[verilator]"
+TOP_OVERFLOW = "tb/top/test_top.py::test_top_overflow"  # slow: run only for a mutant the others miss
 DATAPATH = "tb/datapath/test_datapath.py::test_datapath[SERIAL-verilator]"
 DATAPATH_LUT = "tb/datapath/test_datapath.py::test_datapath[LUT-verilator]"
 OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
@@ -52,7 +53,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
     "predstereo_predictor.v": ((TOP,), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
-    "predstereo_top.v": ((TOP,), ("top_protocol",)),
+    "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol",)),
 }
 
 
@@ -342,7 +343,9 @@ def run_benches(rtl: Path, benches: Sequence[str], log: Path) -> str | None:
     """The first bench that fails on the mutant, or None."""
     env = dict(os.environ, **{RTL_DIR_ENV: str(rtl)})
     for bench in benches:
-        command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-k", "verilator", bench]
+        # A folder runs its Verilator tests; a test id runs as it is (slow ones included).
+        selector = [] if "::" in bench else ["-k", "verilator"]
+        command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *selector, bench]
         try:
             done = subprocess.run(command, cwd=REPO_ROOT, env=env, capture_output=True, text=True, timeout=BENCH_TIMEOUT_S)
         except subprocess.TimeoutExpired:
@@ -381,6 +384,17 @@ def judge(mutant: Mutant) -> Verdict:
     caught = run_benches(rtl, benches, log)
     caught = f"bench {caught}" if caught else run_proofs(mutant, rtl, proofs, folder)
     return Verdict(mutant.name, mutant.file, mutant.fault, caught is not None, caught or "", round(time.monotonic() - begin, 1))
+
+
+def with_earlier(verdicts: Sequence[Verdict]) -> list[Verdict]:
+    """Verdicts of a partial run merged into the last report's (for mutants still in MUTANTS), in MUTANTS order."""
+    report = REPORT_DIR / "mutation.json"
+    known = {m.name for m in MUTANTS}
+    by_name = {}
+    if report.exists():
+        by_name = {v["name"]: Verdict(**v) for v in json.loads(report.read_text()).get("mutants", []) if v["name"] in known}
+    by_name.update({v.name: v for v in verdicts})
+    return [by_name[m.name] for m in MUTANTS if m.name in by_name]
 
 
 def write_reports(verdicts: Sequence[Verdict]) -> None:
@@ -432,8 +446,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    if not args.names:
-        write_reports(verdicts)
+    write_reports(with_earlier(verdicts))
     killed = sum(v.killed for v in verdicts)
     print(f"{killed} of {len(verdicts)} mutants killed")
     return 0 if killed == len(verdicts) else 1
