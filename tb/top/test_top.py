@@ -96,10 +96,11 @@ class TopTest(uvm_test):
 
     async def run_phase(self) -> None:
         self.raise_objection()
+        started = cycle()  # every test of the module runs in one simulation, one after the other
         await self.env.reset()
         await self.scenario()
         await self.env.quiet()
-        self.clocks = cycle()
+        self.clocks = cycle() - started
         self.drop_objection()
 
     async def registers(self, accesses: list[tuple[int, int | None]]) -> list[RegItem]:

@@ -73,7 +73,7 @@ class DisparityCache:
             return np.load(path)
         disparity = algorithm.compute(left, right, sample)
         path.parent.mkdir(parents=True, exist_ok=True)
-        partial = path.with_suffix(".tmp.npy")
+        partial = path.with_suffix(f".{os.getpid()}.tmp.npy")  # two processes may compute the same pair
         np.save(partial, disparity)
         os.replace(partial, path)  # never leave half a file behind an interrupt
         return disparity

@@ -125,13 +125,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             summary.unlink(missing_ok=True)
             started = time.monotonic()
             tests, failures = run_gate_level(sim, args.test, summary)
-            failed |= failures > 0 or tests == 0
+            failed |= failures > 0 or tests == 0  # tests counts skipped ones too (the slow OverflowTest)
             entries = read_summary(summary)
             rows += [(sim, e["test"], e["frames"], e["clocks"], f"worst latency {e['max_latency']}") for e in entries]
             rows.append(
                 (
                     sim,
-                    f"all {tests} tests",
+                    f"all {len(entries)} run",
                     sum(e["frames"] for e in entries),
                     sum(e["clocks"] for e in entries),
                     f"{'PASS' if failures == 0 and tests else 'FAIL'}: {failures} failed, {time.monotonic() - started:.0f} s",
