@@ -1,5 +1,7 @@
-"""predstereo_squarer, every mode, over all 65536 inputs (every 7th and 0xFFFF
-on Icarus, which is slower per clock), against the product-table model and a**2."""
+"""predstereo_squarer, every mode, against the product-table model and a**2: every 3rd input
+and 0xFFFF on Verilator, every 7th on Icarus (slower per clock), all 65536 with -m slow. Both
+strides are coprime with 256, so every value of each byte is met; the proofs of formal/squarer.sby
+cover every input in every mode (MUL in make test, SERIAL and LUT in make formal)."""
 
 from __future__ import annotations
 
@@ -53,5 +55,11 @@ async def every_input(dut: object) -> None:
 @pytest.mark.parametrize("sim", SIMULATORS)
 @pytest.mark.parametrize("mode", ["LUT", "MUL", "SERIAL"])
 def test_squarer(sim: str, mode: str) -> None:
-    stride = 1 if sim == "verilator" else 7
+    stride = 3 if sim == "verilator" else 7
     run("predstereo_squarer", __file__, sim, with_product_table({"MODE": mode, "STRIDE": stride}, mode))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("mode", ["LUT", "MUL", "SERIAL"])
+def test_squarer_every_input(mode: str) -> None:
+    run("predstereo_squarer", __file__, "verilator", with_product_table({"MODE": mode, "STRIDE": 1}, mode))
