@@ -6,6 +6,8 @@ VENV     ?= .venv
 PY       := $(VENV)/bin/python
 STAMP    := $(VENV)/.installed
 SIM      ?= verilator
+# RTL build profile of make sim: SPEED (the FPGA build) or AREA (the ASIC build).
+PROFILE  ?= SPEED
 LEFT     ?=
 RIGHT    ?=
 PYTEST_ARGS ?=
@@ -89,7 +91,7 @@ mutation: $(SYNTH_STAMP)
 # Needs Debian's opensta and qflow-tech-osu018 (sudo apt-get install -y opensta qflow-tech-osu018).
 area: $(SYNTH_STAMP)
 	@test -f /usr/share/qflow/tech/osu018/osu018_stdcells.lib || { echo "error: the OSU 0.18 um library is missing; install it with: sudo apt-get install -y qflow-tech-osu018 opensta"; exit 1; }
-	$(VENV_ENV) $(PY) -m predstereo.perf.area
+	$(VENV_ENV) $(PY) -m predstereo.perf.area $(if $(AREA_ONLY),"--only=$(AREA_ONLY)")
 
 fpga: $(SYNTH_STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.fpga
@@ -104,7 +106,7 @@ report: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo evaluate --table data/default.csv --out reports
 
 sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
-	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
+	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
 
 test: $(STAMP) check-icarus
 	$(VENV_ENV) $(PY) -m pytest -m "not slow" -n $(TEST_JOBS) --dist worksteal $(PYTEST_ARGS)
@@ -118,6 +120,9 @@ lint: $(STAMP)
 	  $(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module $$m $(RTL) || exit 1; done
 	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GSQUARER='"MUL"' $(RTL)
 	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GSQUARER='"LUT"' $(RTL)
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_top -GPROFILE='"AREA"' $(RTL)
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_top -GPROFILE='"AREA"' -GTREE='"PARALLEL"' $(RTL)
+	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_top -GTREE='"WALK"' $(RTL)
 	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GTREE_PIPE="16'h0" -GPIXEL_WIDTH=10 $(RTL)
 	$(VENV_ENV) verilator --lint-only -Wall -Irtl --top-module predstereo_datapath -GTREE_PIPE="16'h3f" $(RTL)
 	$(PY) -m ruff check model tb scripts

@@ -10,7 +10,7 @@
 `default_nettype none
 
 module squarer_check #(
-    parameter         MODE           = "SERIAL",
+    parameter [63:0]  SQUARER           = "SERIAL",
     parameter         ROM_FILE       = "rtl/init/product8x8.mem",
     parameter integer FIXED_SCHEDULE = 1,
     parameter integer CHECK_SQUARE   = 1
@@ -34,7 +34,7 @@ module squarer_check #(
   wire [31:0] square;
 
   predstereo_squarer #(
-      .MODE    (MODE),
+      .SQUARER    (SQUARER),
       .ROM_FILE(ROM_FILE)
   ) dut (
       .clk    (clk),

@@ -8,13 +8,18 @@
 // clock; tready falls only when a finished frame would have to wait for a
 // finaliser still busy with the frame before (a frame shorter than the
 // finaliser's run of about 220 clocks).
+//
+// PROFILE "AREA" drops the input and line registers: the line checks and
+// the trees work on the beat as it is taken, and TREE_PIPE's registers
+// (at least one level) are the only stage before accumulators that clear.
 `default_nettype none
 
 module predstereo_datapath #(
-    parameter         SQUARER     = "SERIAL",                  // squarer: "SERIAL" (default: smallest, fastest), "MUL" or "LUT" (product table)
+    parameter [63:0]  SQUARER     = "SERIAL",                  // squarer: "SERIAL" (default: smallest, fastest), "MUL" or "LUT" (product table)
     parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
     parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
-    parameter [15:0]  TREE_PIPE   = 16'h003E                   // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
+    parameter [63:0]  PROFILE     = "SPEED",                   // "SPEED": registered beat and line stages, staged accumulators; "AREA": neither
+    parameter [15:0]  TREE_PIPE   = (PROFILE == "AREA") ? 16'h0020 : 16'h003E  // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
 ) (
     input  wire                    clk,
     input  wire                    rst,
@@ -49,9 +54,9 @@ module predstereo_datapath #(
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
 
   // ---------------------------------------------------------------- input
-  reg  [1023:0] beat_q;
-  reg           beat_valid_q;
-  reg           beat_last_q;
+  wire [1023:0] beat_data;   // the beat, STAGED clocks after it is taken
+  wire          beat_valid;
+  wire          beat_last;
   reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
   reg           frame_open_q;
 
@@ -75,25 +80,52 @@ module predstereo_datapath #(
 
   always @(posedge clk) begin
     if (rst) begin
-      beat_valid_q <= 1'b0;
-      beat_last_q  <= 1'b0;
       pending_q    <= 2'd0;
       tready_q     <= 1'b1;
       frame_open_q <= 1'b0;
     end else begin
-      beat_valid_q <= beat_in;
-      beat_last_q  <= s_axis_tlast;
       pending_q    <= pending_next;
       tready_q     <= last_in ? ready_if_last : ready_if_none;
       if (beat_in) frame_open_q <= !s_axis_tlast;
     end
   end
 
-  // The data register takes every clock: beat_valid_q says whether it holds
+  localparam integer STAGED = (PROFILE == "AREA") ? 0 : 1;  // input and line registers, and staged accumulators
+
+  generate
+    if (PROFILE != "SPEED" && PROFILE != "AREA") begin : g_bad_profile
+      predstereo_parameter_error_PROFILE_must_be_SPEED_or_AREA u_error ();
+    end
+    if (STAGED == 0 && TREE_LATENCY == 0) begin : g_bad_pipe
+      // A line must reach the accumulators a clock after its beat at the
+      // earliest: the handover of a waiting frame happens in that clock.
+      predstereo_parameter_error_TREE_PIPE_must_register_a_level_in_AREA u_error ();
+    end
+    if (PIXEL_WIDTH < 6 || PIXEL_WIDTH > 32) begin : g_bad_width
+      predstereo_parameter_error_PIXEL_WIDTH_must_be_6_to_32 u_error ();
+    end
+  endgenerate
+
+  // The data register takes every clock: beat_valid says whether it holds
   // a beat, and an enable would fan one handshake out to 1024 flops.
-  always @(posedge clk) begin
-    beat_q <= s_axis_tdata;
-  end
+  predstereo_delay #(
+      .WIDTH(1024),
+      .DEPTH(STAGED)
+  ) u_beat_data (
+      .clk     (clk),
+      .rst     (1'b0),
+      .in_bits (s_axis_tdata),
+      .out_bits(beat_data)
+  );
+  predstereo_delay #(
+      .WIDTH(2),
+      .DEPTH(STAGED)
+  ) u_beat_flags (
+      .clk     (clk),
+      .rst     (rst),
+      .in_bits ({beat_in, s_axis_tlast}),
+      .out_bits({beat_valid, beat_last})
+  );
 
   localparam integer MASK_COPIES = 3;  // slot masks per image, one per channel
 
@@ -106,31 +138,42 @@ module predstereo_datapath #(
 
   predstereo_line_decode #(
       .PIXELS_PER_LINE(PIXELS_PER_LINE),
-      .MASK_COPIES    (MASK_COPIES)
+      .MASK_COPIES    (MASK_COPIES),
+      .REGISTERED     (STAGED)
   ) u_decode (
       .clk         (clk),
-      .status_l    (beat_q[LINE_BITS-1 -: 8]),
-      .status_r    (beat_q[2*LINE_BITS-1 -: 8]),
+      .status_l    (beat_data[LINE_BITS-1 -: 8]),
+      .status_r    (beat_data[2*LINE_BITS-1 -: 8]),
       .next_count_l(s_axis_tdata[LINE_BITS-8 +: 5]),
       .next_count_r(s_axis_tdata[2*LINE_BITS-8 +: 5]),
-      .last        (beat_last_q),
+      .last        (beat_last),
       .pixel_count (line_pixels),
       .slot_valid_l(slot_valid_l),
       .slot_valid_r(slot_valid_r),
       .proto_error (line_proto_error)
   );
 
-  reg [DATA_BITS-1:0] left_q, right_q;
-  reg                 line_last_q, line_valid_q;
-  always @(posedge clk) begin
-    left_q      <= beat_q[0 +: DATA_BITS];
-    right_q     <= beat_q[LINE_BITS +: DATA_BITS];
-    line_last_q <= beat_last_q;
-  end
-  always @(posedge clk) begin
-    if (rst) line_valid_q <= 1'b0;
-    else     line_valid_q <= beat_valid_q;
-  end
+  // The pixel bytes wait beside the status checks (STAGED clocks).
+  wire [DATA_BITS-1:0] line_left, line_right;
+  wire                 line_last, line_valid;
+  predstereo_delay #(
+      .WIDTH(2 * DATA_BITS),
+      .DEPTH(STAGED)
+  ) u_line_data (
+      .clk     (clk),
+      .rst     (1'b0),
+      .in_bits ({beat_data[LINE_BITS +: DATA_BITS], beat_data[0 +: DATA_BITS]}),
+      .out_bits({line_right, line_left})
+  );
+  predstereo_delay #(
+      .WIDTH(2),
+      .DEPTH(STAGED)
+  ) u_line_flags (
+      .clk     (clk),
+      .rst     (rst),
+      .in_bits ({beat_valid, beat_last}),
+      .out_bits({line_valid, line_last})
+  );
 
   // ----------------------------------------------------------- line stats
 
@@ -142,7 +185,7 @@ module predstereo_datapath #(
       .TREE_PIPE      (TREE_PIPE)
   ) u_stats_l (
       .clk       (clk),
-      .channels  (left_q),
+      .channels  (line_left),
       .slot_valid(slot_valid_l),
       .sum_red   (l_red),
       .sum_green (l_green),
@@ -155,7 +198,7 @@ module predstereo_datapath #(
       .TREE_PIPE      (TREE_PIPE)
   ) u_stats_r (
       .clk       (clk),
-      .channels  (right_q),
+      .channels  (line_right),
       .slot_valid(slot_valid_r),
       .sum_red   (r_red),
       .sum_green (r_green),
@@ -166,7 +209,7 @@ module predstereo_datapath #(
   // Whether a line adds pixels, decided here and carried beside the
   // count: at the accumulators it would be two LUT levels after their
   // carry chain.
-  wire       line_has_pixels = line_valid_q && (line_pixels != 5'd0);
+  wire       line_has_pixels = line_valid && (line_pixels != 5'd0);
   wire       tree_valid, tree_has_pixels, tree_last, tree_proto_error;
   wire [4:0] tree_pixels;
 
@@ -176,7 +219,7 @@ module predstereo_datapath #(
   ) u_side (
       .clk     (clk),
       .rst     (rst),
-      .in_bits ({line_valid_q, line_has_pixels, line_last_q, line_proto_error, line_pixels}),
+      .in_bits ({line_valid, line_has_pixels, line_last, line_proto_error, line_pixels}),
       .out_bits({tree_valid, tree_has_pixels, tree_last, tree_proto_error, tree_pixels})
   );
 
@@ -190,7 +233,8 @@ module predstereo_datapath #(
   predstereo_frame_acc #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
       .LINE_WIDTH (SUM_WIDTH),
-      .COUNT_WIDTH(COUNT_WIDTH)
+      .COUNT_WIDTH(COUNT_WIDTH),
+      .CLEARING   (1 - STAGED)
   ) u_acc (
       .clk                (clk),
       .rst                (rst),
@@ -271,7 +315,7 @@ module predstereo_datapath #(
     else     valid_q <= finaliser_done;
   end
 
-  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid_q || line_valid_q;
+  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid || line_valid;
   assign feat_valid       = valid_q;
   assign feat_pixels      = pixels_q;
   assign feat_proto_error = proto_error_q;

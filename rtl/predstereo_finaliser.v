@@ -12,7 +12,7 @@
 
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                         // width of N
-    parameter         SQUARER     = "SERIAL",                   // "SERIAL" (default), "MUL" or "LUT"
+    parameter [63:0]  SQUARER     = "SERIAL",                   // "SERIAL" (default), "MUL" or "LUT"
     parameter         ROM_FILE    = "rtl/init/product8x8.mem"   // product table for "LUT"
 ) (
     input  wire                     clk,
@@ -142,7 +142,7 @@ module predstereo_finaliser #(
   wire        sq_start = to_squarer_q;
 
   predstereo_squarer #(
-      .MODE    (SQUARER),
+      .SQUARER (SQUARER),
       .ROM_FILE(ROM_FILE)
   ) u_squarer (
       .clk    (clk),

@@ -8,6 +8,9 @@
 //                 leaves its end there (frame_ready), and the handover
 //                 moves end minus start into the snapshot the finaliser
 //                 reads, while the totals already take the next frame
+// With CLEARING = 1 (the area profile) the three stages are one: the
+// count decides and the line adds in the same clock, into accumulators
+// that restart at the handover, with no running totals and no base.
 // If the finaliser is still busy with the frame before, the finished frame
 // waits; the stream is held off upstream, so no line arrives meanwhile.
 `default_nettype none
@@ -15,7 +18,8 @@
 module predstereo_frame_acc #(
     parameter integer PIXEL_WIDTH = 24,  // width of N; more pixels is an overflow
     parameter integer LINE_WIDTH  = 13,  // width of one line's channel sum
-    parameter integer COUNT_WIDTH = 5    // width of one line's pixel and dark counts
+    parameter integer COUNT_WIDTH = 5,   // width of one line's pixel and dark counts
+    parameter integer CLEARING    = 0    // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
 ) (
     input  wire                      clk,
     input  wire                      rst,
@@ -110,59 +114,123 @@ module predstereo_frame_acc #(
 
   localparam integer FIELDS      = 9;
   localparam integer SKIP_COPIES = 3;  // copies of the skip decision, each for three fields' addends
-  reg                   taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q;
-  // A line is skipped (adds nothing) unless it has pixels and stays in
-  // range. Kept in copies (`keep`: synthesis would merge them back into
-  // one flop driving all 264 addend bits); reset skips.
-  (* keep *) reg [SKIP_COPIES-1:0] skip_q;
-  reg [TOTAL_WIDTH-1:0] line_word_q;
-  always @(posedge clk) begin
-    if (rst) taken_valid_q <= 1'b0;
-    else     taken_valid_q <= line_valid;
-  end
-  always @(posedge clk) begin
-    if (rst || !line_has_pixels || raw_overflow_q) skip_q <= {SKIP_COPIES{1'b1}};
-    else                                           skip_q <= {SKIP_COPIES{past_top}};
-  end
-  // A line with pixels past the range flags the frame; lines after the
-  // first such one need not, the frame's flag being the OR of its lines'.
-  always @(posedge clk) begin
-    if (!line_has_pixels) taken_overflow_q <= 1'b0;
-    else                  taken_overflow_q <= past_top;
-  end
-  always @(posedge clk) begin
-    taken_last_q  <= line_last;
-    taken_proto_q <= line_proto_error;
-    line_word_q   <= line_in;
-  end
 
-  // ----------------------------------------------------------- gate stage
-  // skip_q ends the count stage's carry chain; only here, a clock later,
-  // do its copies fan out to the 264 addend bits.
-  reg [TOTAL_WIDTH-1:0] addend_q;
-  reg                   gate_valid_q, gate_last_q, gate_proto_q, gate_overflow_q;
-  always @(posedge clk) begin
-    if (rst) gate_valid_q <= 1'b0;
-    else     gate_valid_q <= taken_valid_q;
-  end
-  always @(posedge clk) begin
-    gate_last_q     <= taken_last_q;
-    gate_proto_q    <= taken_proto_q;
-    gate_overflow_q <= taken_overflow_q;
-  end
-
-  // ------------------------------------------------------------ sum stage
-  // The accumulators never clear and never hold: each clock adds the
-  // addend (0 when no line is taken, and none arrives while a finished
-  // frame waits), so each field's flops sit right behind their own carry
-  // chain with no multiplexer between. A frame's totals are the difference
-  // of the running totals at its end and at the end of the frame before
-  // (base_q), taken at the handover. Fields wrap modulo their width, which
-  // leaves the difference exact: a frame's N stays <= 2^PIXEL_WIDTH - 1
-  // and its channel sums <= 255 N < 2^(PIXEL_WIDTH+8).
+  // What the sum stage takes: a line (gate_*) and its addend, 0 unless the
+  // line has pixels and stays in range.
+  wire                   gate_valid, gate_last, gate_proto, gate_overflow;
+  wire [TOTAL_WIDTH-1:0] addend;
   reg  [TOTAL_WIDTH-1:0] acc_q;
-  reg  [TOTAL_WIDTH-1:0] base_q;
   reg  [TOTAL_WIDTH-1:0] snap_q;
+  reg                    handover_q;
+
+  genvar f;
+  generate
+    if (CLEARING == 0) begin : g_staged
+      reg taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q;
+      // A line is skipped (adds nothing) unless it has pixels and stays in
+      // range. Kept in copies (`keep`: synthesis would merge them back into
+      // one flop driving all 264 addend bits); reset skips.
+      (* keep *) reg [SKIP_COPIES-1:0] skip_q;
+      reg [TOTAL_WIDTH-1:0] line_word_q;
+      always @(posedge clk) begin
+        if (rst) taken_valid_q <= 1'b0;
+        else     taken_valid_q <= line_valid;
+      end
+      always @(posedge clk) begin
+        if (rst || !line_has_pixels || raw_overflow_q) skip_q <= {SKIP_COPIES{1'b1}};
+        else                                           skip_q <= {SKIP_COPIES{past_top}};
+      end
+      // A line with pixels past the range flags the frame; lines after the
+      // first such one need not, the frame's flag being the OR of its lines'.
+      always @(posedge clk) begin
+        if (!line_has_pixels) taken_overflow_q <= 1'b0;
+        else                  taken_overflow_q <= past_top;
+      end
+      always @(posedge clk) begin
+        taken_last_q  <= line_last;
+        taken_proto_q <= line_proto_error;
+        line_word_q   <= line_in;
+      end
+
+      // ------------------------------------------------------- gate stage
+      // skip_q ends the count stage's carry chain; only here, a clock later,
+      // do its copies fan out to the 264 addend bits.
+      reg [TOTAL_WIDTH-1:0] addend_q;
+      reg                   gate_valid_q, gate_last_q, gate_proto_q, gate_overflow_q;
+      always @(posedge clk) begin
+        if (rst) gate_valid_q <= 1'b0;
+        else     gate_valid_q <= taken_valid_q;
+      end
+      always @(posedge clk) begin
+        gate_last_q     <= taken_last_q;
+        gate_proto_q    <= taken_proto_q;
+        gate_overflow_q <= taken_overflow_q;
+      end
+
+      // -------------------------------------------------------- sum stage
+      // The accumulators never clear and never hold: each clock adds the
+      // addend (0 when no line is taken, and none arrives while a finished
+      // frame waits), so each field's flops sit right behind their own carry
+      // chain with no multiplexer between. A frame's totals are the difference
+      // of the running totals at its end and at the end of the frame before
+      // (base_q), taken at the handover. Fields wrap modulo their width, which
+      // leaves the difference exact: a frame's N stays <= 2^PIXEL_WIDTH - 1
+      // and its channel sums <= 255 N < 2^(PIXEL_WIDTH+8).
+      reg [TOTAL_WIDTH-1:0] base_q;
+      for (f = 0; f < FIELDS; f = f + 1) begin : g_field
+        localparam integer LSB   = field_lsb(f);
+        localparam integer WIDTH = field_width(f);
+        always @(posedge clk) begin
+          if (skip_q[f % SKIP_COPIES]) addend_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+          else                         addend_q[LSB +: WIDTH] <= line_word_q[LSB +: WIDTH];
+        end
+        // Field-wise: no field carries into the next.
+        always @(posedge clk) begin
+          if (rst) acc_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+          else     acc_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] + addend[LSB +: WIDTH];
+        end
+        // The handover clock still sees the finished frame's end: the next
+        // frame's first line arrives in that clock at the earliest.
+        always @(posedge clk) begin
+          if (rst)             base_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+          else if (handover_q) base_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH];
+        end
+        always @(posedge clk) begin
+          if (handover_q) snap_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] - base_q[LSB +: WIDTH];
+        end
+      end
+      assign gate_valid    = gate_valid_q;
+      assign gate_last     = gate_last_q;
+      assign gate_proto    = gate_proto_q;
+      assign gate_overflow = gate_overflow_q;
+      assign addend        = addend_q;
+    end else begin : g_clearing
+      // The area profile: the line goes straight from the count stage into
+      // accumulators that restart at each handover, and the snapshot copies
+      // them. The next frame's first line arrives in the handover clock at
+      // the earliest (the datapath holds the stream off while a finished
+      // frame waits), and then adds to zero.
+      wire skip = !line_has_pixels || raw_overflow_q || past_top;
+      assign gate_valid    = line_valid;
+      assign gate_last     = line_last;
+      assign gate_proto    = line_proto_error;
+      assign gate_overflow = line_has_pixels && past_top;
+      assign addend        = skip ? {TOTAL_WIDTH{1'b0}} : line_in;
+      for (f = 0; f < FIELDS; f = f + 1) begin : g_field
+        localparam integer LSB   = field_lsb(f);
+        localparam integer WIDTH = field_width(f);
+        always @(posedge clk) begin
+          if (rst)             acc_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+          else if (handover_q) acc_q[LSB +: WIDTH] <= addend[LSB +: WIDTH];
+          else                   acc_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] + addend[LSB +: WIDTH];
+        end
+      end
+      always @(posedge clk) begin
+        if (handover_q) snap_q <= acc_q;
+      end
+    end
+  endgenerate
+
   reg                    proto_q, overflow_q;
   reg                    snap_proto_q, snap_overflow_q;
   reg                    ready_q;   // acc_q ends a finished frame not yet handed over
@@ -178,40 +246,15 @@ module predstereo_frame_acc #(
   // busy). free_next would be exact but brings the finaliser's busy, from
   // across the die, two LUT levels before handover_q. The late clock only
   // delays a frame that waits, by two clocks after the finaliser is done.
-  reg  free_q, handover_q;
+  reg  free_q;
   wire free_next  = !finaliser_busy && !start_q && !handover_q;
   // A waiting frame keeps its flags (no line arrives then).
   wire hold       = ready_q && !handover_q;
-  wire ready_next = hold ? 1'b1 : (gate_valid_q && gate_last_q);
+  wire ready_next = hold ? 1'b1 : (gate_valid && gate_last);
   assign finaliser_free      = free_q;
   assign finaliser_free_next = free_next;
   assign handover            = handover_q;
 
-  genvar f;
-  generate
-    for (f = 0; f < FIELDS; f = f + 1) begin : g_field
-      localparam integer LSB   = field_lsb(f);
-      localparam integer WIDTH = field_width(f);
-      always @(posedge clk) begin
-        if (skip_q[f % SKIP_COPIES]) addend_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
-        else                         addend_q[LSB +: WIDTH] <= line_word_q[LSB +: WIDTH];
-      end
-      // Field-wise: no field carries into the next.
-      always @(posedge clk) begin
-        if (rst) acc_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
-        else     acc_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] + addend_q[LSB +: WIDTH];
-      end
-      // The handover clock still sees the finished frame's end: the next
-      // frame's first line arrives in that clock at the earliest.
-      always @(posedge clk) begin
-        if (rst)             base_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
-        else if (handover_q) base_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH];
-      end
-      always @(posedge clk) begin
-        if (handover_q) snap_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] - base_q[LSB +: WIDTH];
-      end
-    end
-  endgenerate
 
   always @(posedge clk) begin
     if (rst) begin
@@ -227,8 +270,8 @@ module predstereo_frame_acc #(
       ready_q    <= ready_next;
       handover_q <= ready_next && free_q && !handover_q;
       if (!hold) begin
-        proto_q    <= (proto_q && !ready_q) || (gate_valid_q && gate_proto_q);
-        overflow_q <= (overflow_q && !ready_q) || (gate_valid_q && gate_overflow_q);
+        proto_q    <= (proto_q && !ready_q) || (gate_valid && gate_proto);
+        overflow_q <= (overflow_q && !ready_q) || (gate_valid && gate_overflow);
       end
     end
   end

@@ -4,6 +4,9 @@
 // (counts agree, count in range, EOF bits agree, slot masks) is at most two
 // LUT levels; after it, one LUT combines them. Outputs follow the inputs
 // by one clock.
+// With REGISTERED = 0 (the area profile) the checks and the masks are
+// combinational from the beat itself: outputs follow the inputs in the
+// same clock, and next_count_* are not used.
 // A line whose counts are bad (0, above 21, or left and right differ)
 // carries no pixels (pixel_count 0, and its slot mask is don't-care); an
 // EOF bit that disagrees with tlast only flags the frame, because tlast
@@ -12,7 +15,8 @@
 
 module predstereo_line_decode #(
     parameter integer PIXELS_PER_LINE = 21,  // pixel slots per 64-byte line
-    parameter integer MASK_COPIES     = 3    // copies of each slot mask (one per channel)
+    parameter integer MASK_COPIES     = 3,   // copies of each slot mask (one per channel)
+    parameter integer REGISTERED      = 1    // 1: outputs a clock after the inputs (speed profile); 0: combinational (area profile)
 ) (
     input  wire                                   clk,
     input  wire [7:0]                             status_l,
@@ -41,14 +45,21 @@ module predstereo_line_decode #(
   endfunction
   localparam [31:0] IN_RANGE = count_mask(1, PIXELS_PER_LINE);
 
-  reg [4:0] count_q;
-  reg       agree_q, in_range_q, eof_ok_q;
-  always @(posedge clk) begin
-    count_q    <= count_l;
-    agree_q    <= (count_l == count_r);
-    in_range_q <= IN_RANGE[count_l];
-    eof_ok_q   <= (eof_l == eof_r) && (eof_l == last);
-  end
+  wire [4:0] count_d    = count_l;
+  wire       agree_d    = (count_l == count_r);
+  wire       in_range_d = IN_RANGE[count_l];
+  wire       eof_ok_d   = (eof_l == eof_r) && (eof_l == last);
+  wire [4:0] count_q;
+  wire       agree_q, in_range_q, eof_ok_q;
+  predstereo_delay #(
+      .WIDTH(8),
+      .DEPTH(REGISTERED)
+  ) u_checks (
+      .clk     (clk),
+      .rst     (1'b0),
+      .in_bits ({count_d, agree_d, in_range_d, eof_ok_d}),
+      .out_bits({count_q, agree_q, in_range_q, eof_ok_q})
+  );
   wire count_ok = agree_q && in_range_q;
 
   // Bits 6:5 are reserved (SPEC: 0); they are not checked, so a later
@@ -93,19 +104,33 @@ module predstereo_line_decode #(
   reg [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l_q, slot_valid_r_q;
   genvar slot, copy;
   generate
-    for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_copy
-      // `keep`: the copies share their inputs, and merging them is the
-      // fan-out this split exists to avoid.
-      (* keep *) reg [TERM_BITS-1:0] terms_l_q;
-      (* keep *) reg [TERM_BITS-1:0] terms_r_q;
-      always @(posedge clk) begin
-        terms_l_q <= count_terms(next_count_l);
-        terms_r_q <= count_terms(next_count_r);
-      end
-      for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
+    if (REGISTERED != 0) begin : g_registered
+      for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_copy
+        // `keep`: the copies share their inputs, and merging them is the
+        // fan-out this split exists to avoid.
+        (* keep *) reg [TERM_BITS-1:0] terms_l_q;
+        (* keep *) reg [TERM_BITS-1:0] terms_r_q;
         always @(posedge clk) begin
-          slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_l_q, slot);
-          slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_r_q, slot);
+          terms_l_q <= count_terms(next_count_l);
+          terms_r_q <= count_terms(next_count_r);
+        end
+        for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
+          always @(posedge clk) begin
+            slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_l_q, slot);
+            slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_r_q, slot);
+          end
+        end
+      end
+    end else begin : g_combinational
+      integer bit_index;
+      // next_count_* lead the beat by a clock: only the registered form needs them.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [9:0] unused_next_count = {next_count_l, next_count_r};
+      /* verilator lint_on UNUSEDSIGNAL */
+      always @(*) begin
+        for (bit_index = 0; bit_index < MASK_COPIES * PIXELS_PER_LINE; bit_index = bit_index + 1) begin
+          slot_valid_l_q[bit_index] = {27'd0, count_l} > bit_index % PIXELS_PER_LINE;
+          slot_valid_r_q[bit_index] = {27'd0, count_r} > bit_index % PIXELS_PER_LINE;
         end
       end
     end

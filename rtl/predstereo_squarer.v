@@ -12,8 +12,8 @@
 `default_nettype none
 
 module predstereo_squarer #(
-    parameter MODE     = "LUT",                     // "LUT" (product table), "MUL" or "SERIAL"
-    parameter ROM_FILE = "rtl/init/product8x8.mem"  // product table for MODE "LUT"
+    parameter [63:0] SQUARER  = "LUT",                       // "LUT" (product table), "MUL" or "SERIAL"
+    parameter ROM_FILE = "rtl/init/product8x8.mem"    // product table for SQUARER "LUT"
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -42,7 +42,10 @@ module predstereo_squarer #(
   end
 
   generate
-    if (MODE == "LUT") begin : g_lut
+    if (SQUARER != "LUT" && SQUARER != "MUL" && SQUARER != "SERIAL") begin : g_bad_squarer
+      predstereo_parameter_error_SQUARER_must_be_SERIAL_MUL_or_LUT u_error ();
+    end
+    if (SQUARER == "LUT") begin : g_lut
       wire [7:0]  high = operand_q[15:8];
       wire [7:0]  low  = operand_q[7:0];
       wire [15:0] product;
@@ -62,7 +65,7 @@ module predstereo_squarer #(
         if (phase_q[2]) partial_q <= partial_q + {7'd0, product, 9'd0};
         if (phase_q[3]) square_q  <= partial_q + {product, 16'd0};
       end
-    end else if (MODE == "MUL") begin : g_mul
+    end else if (SQUARER == "MUL") begin : g_mul
       always @(posedge clk) begin
         if (phase_q[3]) square_q <= operand_q * operand_q;
       end

@@ -6,12 +6,19 @@
 // the middle of a frame, the rest of that frame is taken and dropped up to
 // its tlast, so that no partial frame is ever reported as a clean one.
 // Results of frames still inside the block at a soft reset are dropped.
+//
+// PROFILE chooses the build (docs/ARCHITECTURE.md, docs/TIMING.md): "SPEED"
+// registers every wide stage for an FPGA, "AREA" keeps only the registers
+// the function needs and walks the tree with one comparator. Both give the
+// golden model's results; only their latencies differ.
 `default_nettype none
 
 module predstereo_top #(
-    parameter         SQUARER          = "SERIAL",                   // "SERIAL" (default: smallest and fastest), "MUL" or "LUT"
+    parameter [63:0]  PROFILE          = "SPEED",                    // "SPEED" (FPGA: 200 MHz on an ECP5-85F) or "AREA" (ASIC: smallest)
+    parameter [63:0]  SQUARER          = "SERIAL",                   // "SERIAL" (default: smallest and fastest), "MUL" or "LUT"
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
-    parameter [15:0]  TREE_PIPE        = 16'h003E,                   // adder-tree levels to register (default: every sum level)
+    parameter [15:0]  TREE_PIPE        = (PROFILE == "AREA") ? 16'h0020 : 16'h003E,  // adder-tree levels to register (default: the sums in AREA, every sum level in SPEED)
+    parameter [63:0]  TREE             = (PROFILE == "AREA") ? "WALK" : "PARALLEL",  // decision tree: "WALK" (one comparator) or "PARALLEL" (the paper's 31, pipelined)
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
@@ -102,6 +109,7 @@ module predstereo_top #(
   wire [23:0] pixels;
 
   predstereo_datapath #(
+      .PROFILE    (PROFILE),
       .SQUARER    (SQUARER),
       .ROM_FILE   (ROM_FILE),
       .PIXEL_WIDTH(24),
@@ -129,7 +137,9 @@ module predstereo_top #(
   wire        pred_busy, pred_valid, label, low_conf;
   wire [7:0]  confidence;
 
-  predstereo_predictor u_predictor (
+  predstereo_predictor #(
+      .TREE(TREE)
+  ) u_predictor (
       .clk        (clk),
       .rst        (block_reset_q),
       .start      (feat_valid),

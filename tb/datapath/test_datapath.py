@@ -157,6 +157,19 @@ def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     run("predstereo_datapath", __file__, sim, params, testcase=["random_small_frames", "sustained_throughput"])
 
 
+@pytest.mark.parametrize("sim", [pytest.param("icarus", marks=pytest.mark.slow), "verilator"])
+def test_datapath_area_profile(sim: str) -> None:
+    """The ASIC build: no beat or line registers, combinational line checks, accumulators that clear."""
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA"), testcase=REGULAR)
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+def test_datapath_area_overflow(sim: str) -> None:
+    """Overflow in the clearing accumulators, at 10 bits."""
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA", PIXEL_WIDTH=10),
+        testcase=["overflow"])
+
+
 @pytest.mark.parametrize("sim", SIMULATORS)
 def test_datapath_overflow(sim: str) -> None:
     """A 10-bit pixel counter makes overflow cheap to reach; the logic is the same at 24 bits."""

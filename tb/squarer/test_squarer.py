@@ -56,10 +56,10 @@ async def every_input(dut: object) -> None:
 @pytest.mark.parametrize("mode", ["LUT", "MUL", "SERIAL"])
 def test_squarer(sim: str, mode: str) -> None:
     stride = 3 if sim == "verilator" else 7
-    run("predstereo_squarer", __file__, sim, with_product_table({"MODE": mode, "STRIDE": stride}, mode))
+    run("predstereo_squarer", __file__, sim, with_product_table({"SQUARER": mode, "STRIDE": stride}, mode))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("mode", ["LUT", "MUL", "SERIAL"])
 def test_squarer_every_input(mode: str) -> None:
-    run("predstereo_squarer", __file__, "verilator", with_product_table({"MODE": mode, "STRIDE": 1}, mode))
+    run("predstereo_squarer", __file__, "verilator", with_product_table({"SQUARER": mode, "STRIDE": 1}, mode))

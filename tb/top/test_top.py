@@ -10,19 +10,19 @@ import pytest
 import pyuvm
 from cocotb.triggers import FallingEdge
 from predstereo import regmap
-from predstereo.commands.sim import top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
 from predstereo.sim.bench import append_summary, bench_params, cycle
 from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
+from predstereo.sim.top_build import top_parameters
 from predstereo.stream import Stream, pack_pair
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 from tb_support import run
-from top_env import CONFIDENCE_PASS_LAG, SELECTION_PASS_LAG, FrameItem, RegItem, TopEnv
+from top_env import FrameItem, RegItem, TopEnv, bench_timing
 
 KINDS = ("random", "mixed", "dark", "black", "white")
 # Simulated time a test may take: about 10x the longest (RandomTrafficTest, ~0.2 ms), so a hang
@@ -232,11 +232,10 @@ class ThroughputTest(TopTest):
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class PassTimingTest(TopTest):
     """One tree word changes at each clock of a window around a pass's sampling edge, frame
-    after frame: every result must match the scoreboard, which reads the banks SELECTION_PASS_LAG
-    and CONFIDENCE_PASS_LAG clocks before result_valid, and the window must see both trees (so a
-    lag off by one clock cannot pass)."""
+    after frame: every result must match the scoreboard, which reads each root as the build's
+    timing says (predstereo.sim.timing), and the window must see both trees (so a lag or the
+    latency off by one clock cannot pass)."""
 
-    TOP_LATENCY = 254  # last beat to result_valid (docs/REGISTERS.md)
     SWEEP = range(-3, 3)
     ALWAYS_LEFT = (1 << 20) - 1  # root threshold: every B_L goes left; 0 sends any B_L > 0 right
 
@@ -248,12 +247,13 @@ class PassTimingTest(TopTest):
         stumps += [(regmap.SEL_LEAF + 4 * j, int(j >= 16)) for j in range(32)]
         stumps += [(regmap.CONF_LEAF + 4 * j, 90 if j >= 16 else 10) for j in range(32)]
         await self.registers(stumps)
-        for root, lag in ((regmap.SEL_NODE, SELECTION_PASS_LAG), (regmap.CONF_NODE, CONFIDENCE_PASS_LAG)):
+        timing = bench_timing()
+        for root, lag in zip((regmap.SEL_NODE, regmap.CONF_NODE), timing.root_lags, strict=True):
             for offset in self.SWEEP:
                 await self.registers([(regmap.SEL_NODE, self.ALWAYS_LEFT), (regmap.CONF_NODE, self.ALWAYS_LEFT)])
                 stream = pack_pair(*(random_image(rng, 40, 30, "random") for _ in range(2)))
                 await FrameSeq("frame", [stream]).start(self.env.frame_seqr)
-                edge = self.env.axis_driver.source.handshakes[-1] + self.TOP_LATENCY - lag
+                edge = self.env.axis_driver.source.handshakes[-1] + timing.latency - lag
                 # An APB write is logged two falling edges after it starts.
                 while cycle() < edge + offset - 2:
                     await FallingEdge(cocotb.top.clk)
@@ -284,7 +284,7 @@ class SoftResetEdgeTest(TopTest):
         for offset in self.SWEEP:
             stream = pack_pair(*(random_image(rng, 30, 30, "random") for _ in range(2)))
             await FrameSeq("frame", [stream]).start(self.env.frame_seqr)
-            edge = self.env.axis_driver.source.handshakes[-1] + PassTimingTest.TOP_LATENCY
+            edge = self.env.axis_driver.source.handshakes[-1] + bench_timing().latency
             while cycle() < edge + offset - 2:  # an APB write is logged two falling edges after it starts
                 await FallingEdge(cocotb.top.clk)
             await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)])
@@ -397,6 +397,17 @@ class OverflowTest(TopTest):
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top(sim: str) -> None:
     run("predstereo_top", __file__, sim, top_parameters("LUT"))
+
+
+@pytest.mark.parametrize("sim", [pytest.param("icarus", marks=pytest.mark.slow), "verilator"])
+def test_top_area_profile(sim: str) -> None:
+    """The whole regression on the ASIC build: walk tree, no beat or line registers, clearing accumulators."""
+    run("predstereo_top", __file__, sim, top_parameters("SERIAL", "AREA"))
+
+
+def test_top_speed_profile_serial() -> None:
+    """The default build (SPEED, SQUARER SERIAL), as make sim and make fpga build it."""
+    run("predstereo_top", __file__, "verilator", top_parameters("SERIAL", "SPEED"))
 
 
 @pytest.mark.slow

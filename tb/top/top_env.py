@@ -13,6 +13,7 @@ reached, labels, error kinds and frame sizes.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import cocotb
@@ -25,12 +26,14 @@ from predstereo.predictor import predict
 from predstereo.regmodel import RegisterModel
 from predstereo.sim.apb import ApbMaster
 from predstereo.sim.axis import StreamSource, never_idle, random_idle
-from predstereo.sim.bench import start_clock_and_reset
+from predstereo.sim.bench import bench_params, start_clock_and_reset
 from predstereo.sim.datapath import LATENCY_LIMIT
 from predstereo.sim.stimulus import PROTOCOL_ERRORS
+from predstereo.sim.timing import TopTiming, top_timing
 from predstereo.sim.top import Result, ResultMonitor
 from predstereo.stream import Stream
-from predstereo.treefiles import read_tree_files
+from predstereo.tree import CompleteTree
+from predstereo.treefiles import TreePair, read_tree_files
 from pyuvm import (
     uvm_analysis_port,
     uvm_component,
@@ -42,11 +45,26 @@ from pyuvm import (
     uvm_tlm_analysis_fifo,
 )
 
-# Clocks from a result's valid edge R back to the edges its passes sample the
-# registers (rtl/predstereo_predictor.v: banks captured at s + 1 and s + 10,
-# valid at s + 20, and one more register in the top).
-SELECTION_PASS_LAG = 19
-CONFIDENCE_PASS_LAG = 10
+
+def bench_timing() -> TopTiming:
+    """When this build's passes read the registers (predstereo.sim.timing), from its parameters."""
+    params = bench_params()
+    profile = str(params.get("PROFILE", "SPEED"))
+    tree_pipe = params.get("TREE_PIPE")
+    return top_timing(profile, params.get("TREE"), None if tree_pipe is None else int(tree_pipe))
+
+
+def sampled_tree(registers_at: Callable[[int], RegisterModel], result_cycle: int, lags: tuple[int, ...],
+                 which: str) -> CompleteTree:
+    """The tree a pass saw: each depth's node slots as the registers held them when the pass
+    read that depth, the leaves as they held them when it read its leaf. A walk reads one slot
+    per depth, so this is exact for it; the parallel tree reads all at one clock."""
+    banks = [getattr(registers_at(result_cycle - lag).trees, which) for lag in lags]
+    feature, threshold = banks[0].node_feature.copy(), banks[0].node_threshold.copy()
+    for depth, bank in enumerate(banks[:-1]):
+        slots = slice((1 << depth) - 1, (2 << depth) - 1)
+        feature[slots], threshold[slots] = bank.node_feature[slots], bank.node_threshold[slots]
+    return CompleteTree(feature, threshold, banks[-1].leaf_value.copy())
 # About the finaliser's run in clocks: shorter frames can make the stream wait (coverage bins only).
 FINALISER_BEATS = 220
 
@@ -158,6 +176,7 @@ class Replay:
 def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result], initial: RegisterModel) -> Replay:
     """Pair frames with results in order, dropping those a soft reset killed, and predict each result."""
     out = Replay()
+    timing = bench_timing()
     resets = [a.cycle for a in accesses if a.address == regmap.CTRL and a.data is not None and a.data & regmap.CTRL_SOFT_RESET]
     writes = sorted(accesses, key=lambda a: a.cycle)
 
@@ -188,20 +207,19 @@ def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result
             out.problems.append(f"{frame.item.get_name()}: the model sees {len(features)} frames")
             continue
         feats = features[0]
-        sel_regs = registers_at(result.cycle - SELECTION_PASS_LAG)
-        conf_regs = registers_at(result.cycle - CONFIDENCE_PASS_LAG)
-        sel = predict(sel_regs.trees, feats.vector(), sel_regs.conf_min)
-        label = int(sel.label[0])
-        conf = predict(type(sel_regs.trees)(sel_regs.trees.selection, conf_regs.trees.confidence), feats.vector(), conf_regs.conf_min)
-        assert int(conf.label[0]) == label
+        seen = TreePair(sampled_tree(registers_at, result.cycle, timing.selection_lags, "selection"),
+                        sampled_tree(registers_at, result.cycle, timing.confidence_lags, "confidence"))
+        conf_min = registers_at(result.cycle - timing.conf_min_lag).conf_min
+        conf = predict(seen, feats.vector(), conf_min)
+        label = int(conf.label[0])
         expected = Result(result.cycle, label, int(conf.confidence[0]), bool(conf.low_conf[0]), feats.proto_error or feats.overflow)
         if result != expected:
             out.problems.append(f"{frame.item}: RTL {result} != model {expected}")
         latency = result.cycle - frame.last
         if latency > LATENCY_LIMIT:
             out.problems.append(f"{frame.item.get_name()}: latency {latency} > {LATENCY_LIMIT}")
-        out.matched.append(Matched(frame, result, expected, int(sel.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind,
-                                   conf_regs.conf_min))
+        out.matched.append(Matched(frame, result, expected, int(conf.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind,
+                                   conf_min))
     out.problems += [f"result with no frame: {r}" for r in pending]
     out.events.update(register_events(frames, accesses, out.matched))
     return out
@@ -210,7 +228,8 @@ def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result
 def register_events(frames: list[SentFrame], accesses: list[Access], matched: list[Matched]) -> Counter:
     """Where each tree or CONF_MIN write landed: inside a frame, inside a pass window, or between frames."""
     events: Counter = Counter()
-    windows = [(m.result.cycle - SELECTION_PASS_LAG - 3, m.result.cycle) for m in matched]
+    earliest = max(bench_timing().selection_lags)
+    windows = [(m.result.cycle - earliest - 3, m.result.cycle) for m in matched]
     for access in accesses:
         if regmap.SEL_NODE <= access.address < regmap.CONF_LEAF + 4 * 32:
             target = "tree write"

@@ -5,22 +5,15 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
-
-import numpy as np
 
 from .. import regmap
-from ..errors import InputError
 from ..features import stream_features
-from ..paths import BUILD_DIR, INIT_DIR, PRODUCT_MEM
 from ..predictor import DEFAULT_CONF_MIN, predict
-from ..sim.runner import SIMULATORS, build_dir_for, check_simulator, locked, run_bench, waves_requested
-from ..sim.top_run import INPUT_ENV, OUTPUT_ENV, TREE_ENV
+from ..sim.runner import SIMULATORS, check_simulator
+from ..sim.top_build import PROFILES, simulate
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
 from .tree_args import add_tree_option, read_tree
-
-TOP = "predstereo_top"
 
 
 def register(commands: argparse._SubParsersAction) -> None:
@@ -32,39 +25,10 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--squarer", choices=("SERIAL", "MUL", "LUT"), default="SERIAL",
                         help="squarer build (default: SERIAL, the smallest and the only one at 200 MHz on an ECP5; "
                              "see docs/PERFORMANCE.md)")
+    parser.add_argument("--profile", choices=PROFILES, default="SPEED",
+                        help="RTL build profile (default: SPEED, the FPGA build; AREA is the ASIC build, see docs/ARCHITECTURE.md)")
     parser.add_argument("--json", action="store_true", help="print the comparison as JSON")
     parser.set_defaults(run=run)
-
-
-def top_parameters(squarer: str) -> dict[str, object]:
-    params: dict[str, object] = {"SQUARER": squarer}
-    if squarer == "LUT":
-        params["ROM_FILE"] = str(PRODUCT_MEM)
-    for name in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves"):
-        params[f"{name.upper()}_FILE"] = str(INIT_DIR / f"{name}.mem")
-    return params
-
-
-def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squarer: str) -> dict:
-    work = BUILD_DIR / "run"
-    with locked(work):  # one run at a time uses its input and report files
-        work.mkdir(parents=True, exist_ok=True)
-        beats_file, report_file = work / "input.npz", work / "report.json"
-        np.savez(beats_file, beats=beats, last=last)
-        report_file.unlink(missing_ok=True)
-        params = top_parameters(squarer)
-        folder = build_dir_for(TOP, sim, params, waves_requested())
-        try:
-            run_bench(TOP, "predstereo.sim.top_run", Path(__file__).parent, sim, parameters=params,
-                      extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
-                      quiet=True)
-        except (SystemExit, RuntimeError) as error:
-            raise InputError(f"the {sim} simulation failed ({error}); see {folder / 'sim.log'}") from None
-        if waves_requested():
-            print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)
-        if not report_file.exists():
-            raise InputError(f"the {sim} simulation wrote no report; see {folder / 'sim.log'}")
-        return json.loads(report_file.read_text())
 
 
 def run(args: argparse.Namespace) -> int:
@@ -77,8 +41,9 @@ def run(args: argparse.Namespace) -> int:
     expected = {"features": list(feats.vector()), "N": feats.N, "label": int(model.label[0]),
                 "confidence": int(model.confidence[0]), "low_conf": bool(model.low_conf[0]), "error": False}
     print(f"simulating {label_text}: {left.shape[1]}x{left.shape[0]}, {len(stream):,} beats on {args.sim} "
+          f"({args.profile} profile) "
           f"with the tree in {args.tree} ...", file=sys.stderr, flush=True)
-    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer)
+    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer, args.profile)
     results = report["results"]
     out = results[0] if results else {}
     regs = report["registers"]
@@ -93,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
                "algorithm": names[rtl["label"]] if rtl["label"] in (0, 1) else None,
                "N": rtl["N"], "error": rtl["error"], "model": expected, "beats": len(stream), "cycles": cycles,
                "latency": latency, "results_out": len(results), "apb_transfers": report["apb_transfers"],
-               "simulator": args.sim, "match": match}
+               "simulator": args.sim, "profile": args.profile, "match": match}
     if args.json:
         print(json.dumps(summary))
         return 0 if match else 1

@@ -26,18 +26,22 @@ MODULES = {
     "dark region: popcount tree": ("predstereo_adder_tree", {"IN_WIDTH": 1}),
     "line checks": ("predstereo_line_decode", {}),
     "divider (shared)": ("predstereo_divider", {}),
-    "squarer SERIAL": ("predstereo_squarer", {"MODE": '"SERIAL"'}),
-    "squarer MUL": ("predstereo_squarer", {"MODE": '"MUL"'}),
+    "squarer SERIAL": ("predstereo_squarer", {"SQUARER": '"SERIAL"'}),
+    "squarer MUL": ("predstereo_squarer", {"SQUARER": '"MUL"'}),
     "brightness weights": ("predstereo_weight", {}),
     "decision tree (one pass)": ("predstereo_tree", {}),
     "predictor (tree, two passes)": ("predstereo_predictor", {}),
+    "decision tree, walk (area profile)": ("predstereo_tree_walk", {}),
+    "predictor, walk (area profile)": ("predstereo_predictor", {"TREE": '"WALK"'}),
+    "frame accumulators, clearing (area profile)": ("predstereo_frame_acc", {"CLEARING": 1}),
     "frame accumulators + snapshot": ("predstereo_frame_acc", {}),
     "register file": ("predstereo_regs", {}),
-    "whole block, squarer SERIAL": ("predstereo_top", {"SQUARER": '"SERIAL"'}),
+    "whole block, speed profile": ("predstereo_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'}),
+    "whole block, area profile": ("predstereo_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'}),
     "whole block, squarer MUL": ("predstereo_top", {"SQUARER": '"MUL"'}),
 }
 SLOW_MODULES = {
-    "squarer LUT (with the 65536x16 table)": ("predstereo_squarer", {"MODE": '"LUT"', "ROM_FILE": ROM}),
+    "squarer LUT (with the 65536x16 table)": ("predstereo_squarer", {"SQUARER": '"LUT"', "ROM_FILE": ROM}),
     "whole block, squarer LUT": ("predstereo_top", {"SQUARER": '"LUT"', "ROM_FILE": ROM}),
 }
 
@@ -69,6 +73,11 @@ def run(out: Path, include_table: bool = True, modules: dict | None = None, work
         print(f"synthesising {name} ...", file=sys.stderr, flush=True)
         results[name] = measure(name, top, params, folder)
     out.mkdir(parents=True, exist_ok=True)
+    if modules is not None and (out / "area.json").is_file():
+        # A partial run updates its rows and keeps the others, in the table's order.
+        known = {**MODULES, **SLOW_MODULES}
+        previous = {k: v for k, v in json.loads((out / "area.json").read_text()).items() if k in known}
+        results = {k: results.get(k, previous.get(k)) for k in known if k in results or k in previous}
     (out / "area.json").write_text(json.dumps(results, indent=2) + "\n")
     lines = ["# Area (Yosys; OSU 0.18 µm with OpenSTA; sky130_fd_sc_hd area-only)", "",
              "| part | module | generic cells | transistors | OSU018 µm² | OSU018 Fmax MHz | sky130 hd µm² |",
@@ -81,5 +90,19 @@ def run(out: Path, include_table: bool = True, modules: dict | None = None, work
     return results
 
 
+def main(argv: list[str]) -> None:
+    """make area [AREA_ONLY="row;row"]: every row, or only the named ones (merged into the report)."""
+    only = [a.split("=", 1)[1] for a in argv if a.startswith("--only=")]
+    if only:
+        names = [n for n in only[0].split(";") if n]
+        known = {**MODULES, **SLOW_MODULES}
+        unknown = [n for n in names if n not in known]
+        if unknown:
+            raise SystemExit(f"error: unknown area rows {unknown}; known: {list(known)}")
+        run(REPO_ROOT / "reports", modules={n: known[n] for n in names})
+    else:
+        run(REPO_ROOT / "reports", include_table="--no-table" not in argv)
+
+
 if __name__ == "__main__":
-    run(REPO_ROOT / "reports", include_table="--no-table" not in sys.argv)
+    main(sys.argv[1:])

@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..commands.sim import simulate
 from ..features import pair_features
 from ..paths import INIT_DIR, REPO_ROOT
+from ..sim.top_build import simulate
 from ..stream import pack_pair
 
 SIZES = ((320, 240), (640, 480), (1242, 375), (1920, 1080), (2360, 1992), (3840, 2160))
@@ -33,11 +33,11 @@ def random_pair(width: int, height: int, seed: int) -> tuple[np.ndarray, np.ndar
     return left, right
 
 
-def frame_clocks(width: int, height: int, sim: str) -> dict:
+def frame_clocks(width: int, height: int, sim: str, profile: str = "SPEED") -> dict:
     left, right = random_pair(width, height, width * height)
     stream = pack_pair(left, right)
     started = time.monotonic()
-    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL")
+    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL", profile)
     wall = time.monotonic() - started
     result = report["results"][0]
     beats = len(stream)
@@ -65,7 +65,8 @@ def fmax_mhz() -> tuple[float | None, str]:
         return json.loads(fpga.read_text()).get("fmax_mhz"), "ECP5 (reports/fpga.json)"
     area = REPO_ROOT / "reports" / "area.json"
     if area.is_file():
-        top = json.loads(area.read_text()).get("whole block, squarer SERIAL", {})
+        entries = json.loads(area.read_text())
+        top = entries.get("whole block, speed profile", entries.get("whole block, squarer SERIAL", {}))
         return top.get("osu018_fmax_mhz"), "OSU 0.18 µm OpenSTA estimate (reports/area.json)"
     return None, "none measured"
 
@@ -82,21 +83,29 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
         row["ms_at_1_2_ghz_four_blocks"] = round(1000 * (row["clocks"] - row["latency"]) / 4 / PAPER_CLOCK_HZ, 4)
         row["paper_ms"] = PAPER_MS.get(f"{width}x{height}")
         rows[f"{width}x{height}"] = row
+    area_rows = {}
+    for width, height in sizes:
+        print(f"simulating {width}x{height}, area profile ...", file=sys.stderr, flush=True)
+        row = frame_clocks(width, height, "verilator", "AREA")
+        area_rows[f"{width}x{height}"] = {k: row[k] for k in ("beats", "stream_clocks", "latency", "clocks", "bound")}
     icarus = frame_clocks(320, 240, "icarus")
-    result = {"frames": rows, "fmax_mhz": fmax, "fmax_source": fmax_source,
+    result = {"frames": rows, "area_profile_frames": area_rows, "fmax_mhz": fmax, "fmax_source": fmax_source,
               # Per run, start-up and APB loading included: the largest frame for Verilator, 320x240 for Icarus.
               "sim_speed_clocks_per_s": {"verilator": max(rows.values(), key=lambda r: r["clocks"])["sim_clocks_per_s"],
                                          "icarus": icarus["sim_clocks_per_s"]},
               "model_ms_per_1242x375_pair": model_milliseconds()}
     out.mkdir(parents=True, exist_ok=True)
     (out / "bench.json").write_text(json.dumps(result, indent=2) + "\n")
-    lines = ["# Clocks per frame (predstereo_top, Verilator)", "",
+    lines = ["# Clocks per frame (predstereo_top, Verilator)", "", "Speed profile (the default build):", "",
              f"Fmax used: {fmax} MHz ({fmax_source}).", "",
              "| frame | beats | clocks first beat to result | latency | bound ceil(N/21)+latency | ms at Fmax | ms at 1.2 GHz | paper ms |",
              "|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
         lines.append(f"| {name} | {r['beats']} | {r['clocks']} | {r['latency']} | {r['bound']} | {r['ms_at_fmax']} | "
                      f"{r['ms_at_1_2_ghz']} | {r['paper_ms'] or '-'} |")
+    lines += ["", "Area profile (PROFILE \"AREA\", the ASIC build):", "",
+              "| frame | beats | clocks first beat to result | latency | bound ceil(N/21)+latency |", "|---|---|---|---|---|"]
+    lines += [f"| {name} | {r['beats']} | {r['clocks']} | {r['latency']} | {r['bound']} |" for name, r in area_rows.items()]
     lines += ["", f"Simulation speed: Verilator {result['sim_speed_clocks_per_s']['verilator']:.0f} clocks/s, "
               f"Icarus {result['sim_speed_clocks_per_s']['icarus']:.0f} clocks/s (wall clock on this machine, start-up included; "
               "Verilator on the 3840x2160 frame, Icarus on 320x240).",

@@ -37,21 +37,25 @@ TOP = "tb/top/test_top.py::test_top[verilator]"
 TOP_OVERFLOW = "tb/top/test_top.py::test_top_overflow"  # slow: run only for a mutant the others miss
 DATAPATH = "tb/datapath/test_datapath.py::test_datapath[SERIAL-verilator]"
 DATAPATH_LUT = "tb/datapath/test_datapath.py::test_datapath[LUT-verilator]"
+TOP_AREA = "tb/top/test_top.py::test_top_area_profile[verilator]"
+DATAPATH_AREA = "tb/datapath/test_datapath.py::test_datapath_area_profile[verilator]"
+OVERFLOW_AREA = "tb/datapath/test_datapath.py::test_datapath_area_overflow[verilator]"
 OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_dark_detect.v": (("tb/dark_detect/test_dark_detect.py::test_dark_detect[verilator]",), ("dark_detect",)),
     "predstereo_adder_tree.v": (("tb/adder_tree",), ("adder_tree.channel_default", "adder_tree.popcount_default")),
-    "predstereo_line_decode.v": (("tb/line_decode/test_line_decode.py::test_line_decode[verilator]", DATAPATH), ()),
+    "predstereo_line_decode.v": (("tb/line_decode/test_line_decode.py::test_line_decode[verilator]", DATAPATH, DATAPATH_AREA), ()),
     "predstereo_line_stats.v": ((DATAPATH,), ()),
     "predstereo_squarer.v": (("tb/squarer",), ("squarer.mul", "squarer.control")),
     "predstereo_divider.v": (("tb/divider",), ("divider.free_d4q4", "divider.control")),
     "predstereo_weight.v": ((DATAPATH,), ()),
-    "predstereo_frame_acc.v": ((DATAPATH, OVERFLOW), ()),
+    "predstereo_frame_acc.v": ((DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA), ()),
     "predstereo_finaliser.v": ((DATAPATH,), ()),
-    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, TOP), ()),
+    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ()),
     "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
-    "predstereo_predictor.v": ((TOP,), ()),
+    "predstereo_predictor.v": ((TOP, TOP_AREA), ()),
+    "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol",)),
 }
@@ -112,8 +116,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "decode_count_agree",
         "predstereo_line_decode.v",
-        "agree_q    <= (count_l == count_r);",
-        "agree_q    <= 1'b1;",
+        "wire       agree_d    = (count_l == count_r);",
+        "wire       agree_d    = 1'b1;",
         "left/right pixel-count agreement no longer checked",
     ),
     Mutant(
@@ -189,8 +193,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "acc_proto_sticky",
         "predstereo_frame_acc.v",
-        "proto_q    <= (proto_q && !ready_q) || (gate_valid_q && gate_proto_q);",
-        "proto_q    <= (gate_valid_q && gate_proto_q);",
+        "proto_q    <= (proto_q && !ready_q) || (gate_valid && gate_proto);",
+        "proto_q    <= (gate_valid && gate_proto);",
         "a protocol error forgotten at the next line",
     ),
     Mutant(
@@ -246,12 +250,15 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "predictor_low_conf",
         "predstereo_predictor.v",
-        "low_conf_q   <= (leaf_value < conf_min_q);",
-        "low_conf_q   <= (leaf_value <= conf_min_q);",
+        "if (conf_result) begin\n          confidence_q <= leaf_value;\n          low_conf_q   <= (leaf_value < conf_min_q);",
+        "if (conf_result) begin\n          confidence_q <= leaf_value;\n          low_conf_q   <= (leaf_value <= conf_min_q);",
         "`<` swapped for `<=` in the low_conf compare",
     ),
     Mutant(
-        "predictor_conf_min_late", "predstereo_predictor.v", "conf_min_q <= conf_min;", "conf_min_q <= 8'd50;", "CONF_MIN register ignored"
+        "predictor_conf_min_late", "predstereo_predictor.v",
+        "if (sel_result) begin\n          label_q    <= leaf_value[0];\n          conf_min_q <= conf_min;",
+        "if (sel_result) begin\n          label_q    <= leaf_value[0];\n          conf_min_q <= 8'd50;",
+        "CONF_MIN register ignored"
     ),
     Mutant(
         "predictor_label_feature",
@@ -259,6 +266,48 @@ MUTANTS: tuple[Mutant, ...] = (
         "feature4_q <= sel_result && leaf_value[0];",
         "feature4_q <= leaf_value[0];",
         "the label feature leaks into the next selection pass",
+    ),
+    Mutant(
+        "walk_low_conf",
+        "predstereo_predictor.v",
+        "if (conf_done) begin\n          confidence_q <= leaf_value;\n          low_conf_q   <= (leaf_value < conf_min_q);",
+        "if (conf_done) begin\n          confidence_q <= leaf_value;\n          low_conf_q   <= (leaf_value <= conf_min_q);",
+        "area profile: `<` swapped for `<=` in the low_conf compare",
+    ),
+    Mutant(
+        "walk_label_feature",
+        "predstereo_predictor.v",
+        ".label     (second_pass_q && label_q),",
+        ".label     (label_q),",
+        "area profile: the previous frame's label leaks into the selection pass",
+    ),
+    Mutant(
+        "walk_compare",
+        "predstereo_tree_walk.v",
+        "wire go_right = operand > threshold;",
+        "wire go_right = operand >= threshold;",
+        "area profile: `<=` swapped for `<` in the tree compare",
+    ),
+    Mutant(
+        "walk_left_child",
+        "predstereo_tree_walk.v",
+        ": {slot_q[3:0], 1'b1};",
+        ": {slot_q[3:0], 1'b0};",
+        "area profile: the left child's slot off by one",
+    ),
+    Mutant(
+        "acc_clearing_no_clear",
+        "predstereo_frame_acc.v",
+        "else if (handover_q) acc_q[LSB +: WIDTH] <= addend[LSB +: WIDTH];",
+        "else if (handover_q) acc_q[LSB +: WIDTH] <= acc_q[LSB +: WIDTH] + addend[LSB +: WIDTH];",
+        "area profile: the accumulators do not restart at the handover",
+    ),
+    Mutant(
+        "decode_mask_combinational",
+        "predstereo_line_decode.v",
+        "slot_valid_l_q[bit_index] = {27'd0, count_l} > bit_index % PIXELS_PER_LINE;",
+        "slot_valid_l_q[bit_index] = {27'd0, count_l} >= bit_index % PIXELS_PER_LINE;",
+        "area profile: one slot too many in the left mask",
     ),
     Mutant(
         "regs_conf_min_reset",

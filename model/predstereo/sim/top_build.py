@@ -1,0 +1,54 @@
+"""Building and running predstereo_top for the command line and the benchmarks: its
+parameters for a squarer and a profile, and one run on a beat array."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from ..paths import BUILD_DIR, INIT_DIR, PRODUCT_MEM
+from .runner import build_dir_for, locked, run_bench, waves_requested
+from .top_run import INPUT_ENV, OUTPUT_ENV, TREE_ENV
+
+TOP = "predstereo_top"
+# predstereo_top's PROFILE values (rtl/predstereo_top.v).
+PROFILES = ("SPEED", "AREA")
+
+
+def top_parameters(squarer: str = "SERIAL", profile: str = "SPEED") -> dict[str, object]:
+    """predstereo_top's parameters for a squarer and a profile, with the shipped tree files."""
+    if profile not in PROFILES:
+        raise InputError(f"unknown profile {profile!r}: choose one of {', '.join(PROFILES)}")
+    params: dict[str, object] = {"PROFILE": profile, "SQUARER": squarer}
+    if squarer == "LUT":
+        params["ROM_FILE"] = str(PRODUCT_MEM)
+    for name in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves"):
+        params[f"{name.upper()}_FILE"] = str(INIT_DIR / f"{name}.mem")
+    return params
+
+
+def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squarer: str, profile: str = "SPEED") -> dict:
+    """Run predstereo_top on these beats with the tree files of `tree_dir`; the top_run report."""
+    work = BUILD_DIR / "run"
+    with locked(work):  # one run at a time uses its input and report files
+        work.mkdir(parents=True, exist_ok=True)
+        beats_file, report_file = work / "input.npz", work / "report.json"
+        np.savez(beats_file, beats=beats, last=last)
+        report_file.unlink(missing_ok=True)
+        params = top_parameters(squarer, profile)
+        folder = build_dir_for(TOP, sim, params, waves_requested())
+        try:
+            run_bench(TOP, "predstereo.sim.top_run", Path(__file__).parent, sim, parameters=params,
+                      extra_env={INPUT_ENV: str(beats_file), OUTPUT_ENV: str(report_file), TREE_ENV: str(Path(tree_dir).resolve())},
+                      quiet=True)
+        except (SystemExit, RuntimeError) as error:
+            raise InputError(f"the {sim} simulation failed ({error}); see {folder / 'sim.log'}") from None
+        if waves_requested():
+            print(f"waves: {folder / (TOP + '.fst' if sim == 'icarus' else 'dump.vcd')}", file=sys.stderr)
+        if not report_file.exists():
+            raise InputError(f"the {sim} simulation wrote no report; see {folder / 'sim.log'}")
+        return json.loads(report_file.read_text())
