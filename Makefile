@@ -94,7 +94,7 @@ area: $(SYNTH_STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.area $(if $(AREA_ONLY),"--only=$(AREA_ONLY)")
 
 fpga: $(SYNTH_STAMP)
-	$(VENV_ENV) $(PY) -m predstereo.perf.fpga
+	$(VENV_ENV) $(PY) -m predstereo.perf.fpga $(if $(FPGA_ONLY),"--only=$(FPGA_ONLY)")
 
 bench: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.bench

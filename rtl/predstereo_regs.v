@@ -49,6 +49,28 @@ module predstereo_regs #(
 
   localparam [31:0] ID = 32'h5053_5452;  // "PSTR"
 
+  // Word addresses (paddr[11:2]) of SPEC section 5.
+  // BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit
+  localparam [9:0] WORD_ID               = 10'd0;  // 0x000 RO
+  localparam [9:0] WORD_VERSION          = 10'd1;  // 0x004 RO
+  localparam [9:0] WORD_CTRL             = 10'd2;  // 0x008 RW
+  localparam [9:0] WORD_STATUS           = 10'd3;  // 0x00c RO / W1C
+  localparam [9:0] WORD_CONF_MIN         = 10'd4;  // 0x010 RW
+  localparam [9:0] WORD_FRAME_COUNT      = 10'd5;  // 0x014 RO
+  localparam [9:0] WORD_RESULT           = 10'd6;  // 0x018 RO
+  localparam [9:0] WORD_PIXELS           = 10'd7;  // 0x01c RO
+  localparam [9:0] WORD_FEATURE_FIRST    = 10'd8;  // 0x020, 4 words, RO
+  localparam [9:0] WORD_FEATURE_LAST     = 10'd11;
+  localparam [9:0] WORD_SEL_NODE_FIRST   = 10'd64;  // 0x100, 31 words, RW
+  localparam [9:0] WORD_SEL_NODE_LAST    = 10'd94;
+  localparam [9:0] WORD_SEL_LEAF_FIRST   = 10'd96;  // 0x180, 32 words, RW
+  localparam [9:0] WORD_SEL_LEAF_LAST    = 10'd127;
+  localparam [9:0] WORD_CONF_NODE_FIRST  = 10'd128;  // 0x200, 31 words, RW
+  localparam [9:0] WORD_CONF_NODE_LAST   = 10'd158;
+  localparam [9:0] WORD_CONF_LEAF_FIRST  = 10'd160;  // 0x280, 32 words, RW
+  localparam [9:0] WORD_CONF_LEAF_LAST   = 10'd191;
+  // END regmap
+
   // Reset images of the tree registers, read from the init files.
   reg [31:0] sel_node_init   [0:30];
   reg [7:0]  sel_leaf_init   [0:31];
@@ -83,11 +105,11 @@ module predstereo_regs #(
   wire [9:0] word    = paddr[11:2];
   wire       aligned = (paddr[1:0] == 2'b00);
 
-  wire in_regs      = aligned && (word <= 10'd11);
-  wire in_sel_node  = aligned && (word >= 10'd64)  && (word <= 10'd94);
-  wire in_sel_leaf  = aligned && (word >= 10'd96)  && (word <= 10'd127);
-  wire in_conf_node = aligned && (word >= 10'd128) && (word <= 10'd158);
-  wire in_conf_leaf = aligned && (word >= 10'd160) && (word <= 10'd191);
+  wire in_regs      = aligned && (word <= WORD_FEATURE_LAST);
+  wire in_sel_node  = aligned && (word >= WORD_SEL_NODE_FIRST)  && (word <= WORD_SEL_NODE_LAST);
+  wire in_sel_leaf  = aligned && (word >= WORD_SEL_LEAF_FIRST)  && (word <= WORD_SEL_LEAF_LAST);
+  wire in_conf_node = aligned && (word >= WORD_CONF_NODE_FIRST) && (word <= WORD_CONF_NODE_LAST);
+  wire in_conf_leaf = aligned && (word >= WORD_CONF_LEAF_FIRST) && (word <= WORD_CONF_LEAF_LAST);
   wire mapped       = in_regs || in_sel_node || in_sel_leaf || in_conf_node || in_conf_leaf;
 
   wire [4:0] slot = word[4:0];  // index within a 32-word tree bank
@@ -101,13 +123,13 @@ module predstereo_regs #(
   assign pslverr = access && !mapped;
 
   // ------------------------------------------------- control and status
-  wire status_write = write && in_regs && (word == 10'd3);
+  wire status_write = write && in_regs && (word == WORD_STATUS);
   wire clear_ready  = status_write && pwdata[0];
   wire clear_proto  = status_write && pwdata[2];
   wire clear_ovf    = status_write && pwdata[3];
   wire local_reset  = rst || soft_reset_q;
   // CTRL's next state, for the top's registered stream gating.
-  wire ctrl_write = write && in_regs && (word == 10'd2);
+  wire ctrl_write = write && in_regs && (word == WORD_CTRL);
   assign soft_reset_next = !rst && ctrl_write && pwdata[2];
   assign enable_next     = rst ? 1'b1 : ctrl_write ? pwdata[0] : enable_q;
 
@@ -123,7 +145,7 @@ module predstereo_regs #(
       soft_reset_out_q <= soft_reset_next;
       enable_q         <= enable_next;
       if (ctrl_write) irq_enable_q <= pwdata[1];
-      if (write && in_regs && word == 10'd4) conf_min_q <= pwdata[7:0];
+      if (write && in_regs && word == WORD_CONF_MIN) conf_min_q <= pwdata[7:0];
     end
   end
 
@@ -187,18 +209,18 @@ module predstereo_regs #(
     prdata = 32'd0;
     if (access && in_regs) begin
       case (word)
-        10'd0:   prdata = ID;
-        10'd1:   prdata = VERSION;
-        10'd2:   prdata = {30'd0, irq_enable_q, enable_q};
-        10'd3:   prdata = {28'd0, overflow_q, proto_q, busy, ready_q};
-        10'd4:   prdata = {24'd0, conf_min_q};
-        10'd5:   prdata = frame_count_q;
-        10'd6:   prdata = {14'd0, result_q};
-        10'd7:   prdata = {8'd0, pixels_q};
-        10'd8:   prdata = {12'd0, features_q[0*20 +: 20]};
-        10'd9:   prdata = {12'd0, features_q[1*20 +: 20]};
-        10'd10:  prdata = {12'd0, features_q[2*20 +: 20]};
-        default: prdata = {12'd0, features_q[3*20 +: 20]};
+        WORD_ID:                    prdata = ID;
+        WORD_VERSION:               prdata = VERSION;
+        WORD_CTRL:                  prdata = {30'd0, irq_enable_q, enable_q};
+        WORD_STATUS:                prdata = {28'd0, overflow_q, proto_q, busy, ready_q};
+        WORD_CONF_MIN:              prdata = {24'd0, conf_min_q};
+        WORD_FRAME_COUNT:           prdata = frame_count_q;
+        WORD_RESULT:                prdata = {14'd0, result_q};
+        WORD_PIXELS:                prdata = {8'd0, pixels_q};
+        WORD_FEATURE_FIRST:         prdata = {12'd0, features_q[0*20 +: 20]};
+        WORD_FEATURE_FIRST + 10'd1: prdata = {12'd0, features_q[1*20 +: 20]};
+        WORD_FEATURE_FIRST + 10'd2: prdata = {12'd0, features_q[2*20 +: 20]};
+        default:                    prdata = {12'd0, features_q[3*20 +: 20]};
       endcase
     end else if (access && in_sel_node) begin
       prdata = {9'd0, sel_node_q[slot]};

@@ -1,22 +1,56 @@
-"""Register map of SPEC section 5, shared by benches, the CLI and docs."""
+"""Register map of SPEC section 5: the one source of the addresses.
+
+REGISTERS lists them in SPEC order. The benches, the CLI and the docs read the
+constants below; rtl/predstereo_regs.v's address decode and docs/REGISTERS.md's
+table are generated from REGISTERS (`python -m predstereo.regmap_gen`), and a
+test fails when either differs from what it would generate.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Final
 
-ID: Final = 0x000
-VERSION: Final = 0x004
-CTRL: Final = 0x008
-STATUS: Final = 0x00C
-CONF_MIN: Final = 0x010
-FRAME_COUNT: Final = 0x014
-RESULT: Final = 0x018
-PIXELS: Final = 0x01C
-FEATURE0: Final = 0x020
-SEL_NODE: Final = 0x100
-SEL_LEAF: Final = 0x180
-CONF_NODE: Final = 0x200
-CONF_LEAF: Final = 0x280
+
+@dataclass(frozen=True)
+class Register:
+    name: str
+    address: int
+    access: str
+    content: str
+    count: int = 1  # words of an array (FEATURE0..3, tree slots)
+
+
+REGISTERS: Final = (
+    Register("ID", 0x000, "RO", '0x50535452 ("PSTR")'),
+    Register("VERSION", 0x004, "RO", "implementation version"),
+    Register("CTRL", 0x008, "RW", "bit0 enable (reset 1), bit1 irq_enable, bit2 soft reset (self-clearing)"),
+    Register("STATUS", 0x00C, "RO / W1C", "bit0 result ready, bit1 busy, bit2 protocol error, bit3 overflow"),
+    Register("CONF_MIN", 0x010, "RW", "bits 7:0"),
+    Register("FRAME_COUNT", 0x014, "RO", "frames completed since reset"),
+    Register("RESULT", 0x018, "RO", "bit0 label, bits 15:8 confidence, bit16 low_conf, bit17 error"),
+    Register("PIXELS", 0x01C, "RO", "N of the last frame"),
+    Register("FEATURE", 0x020, "RO", "last frame's B_L, K_L, B_R, K_R", 4),
+    Register("SEL_NODE", 0x100, "RW", "i = 0..30", 31),
+    Register("SEL_LEAF", 0x180, "RW", "j = 0..31", 32),
+    Register("CONF_NODE", 0x200, "RW", "", 31),
+    Register("CONF_LEAF", 0x280, "RW", "", 32),
+)
+_ADDRESS = {r.name: r.address for r in REGISTERS}
+
+ID: Final = _ADDRESS["ID"]
+VERSION: Final = _ADDRESS["VERSION"]
+CTRL: Final = _ADDRESS["CTRL"]
+STATUS: Final = _ADDRESS["STATUS"]
+CONF_MIN: Final = _ADDRESS["CONF_MIN"]
+FRAME_COUNT: Final = _ADDRESS["FRAME_COUNT"]
+RESULT: Final = _ADDRESS["RESULT"]
+PIXELS: Final = _ADDRESS["PIXELS"]
+FEATURE0: Final = _ADDRESS["FEATURE"]
+SEL_NODE: Final = _ADDRESS["SEL_NODE"]
+SEL_LEAF: Final = _ADDRESS["SEL_LEAF"]
+CONF_NODE: Final = _ADDRESS["CONF_NODE"]
+CONF_LEAF: Final = _ADDRESS["CONF_LEAF"]
 
 ID_VALUE: Final = 0x50535452  # "PSTR"
 VERSION_VALUE: Final = 0x00010000  # 0.1.0 as {major[31:24], minor[23:16], patch[15:0]}
@@ -45,6 +79,4 @@ def decode_result(word: int) -> dict[str, int | bool]:
 
 
 def mapped_addresses() -> list[int]:
-    regs = list(range(0x000, 0x030, 4))
-    trees = [base + 4 * i for base, count in ((SEL_NODE, 31), (SEL_LEAF, 32), (CONF_NODE, 31), (CONF_LEAF, 32)) for i in range(count)]
-    return regs + trees
+    return [r.address + 4 * i for r in REGISTERS for i in range(r.count)]

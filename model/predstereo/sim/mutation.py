@@ -319,8 +319,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "regs_decode_edge",
         "predstereo_regs.v",
-        "(word >= 10'd96)  && (word <= 10'd127)",
-        "(word >= 10'd96)  && (word <= 10'd126)",
+        "(word >= WORD_SEL_LEAF_FIRST)  && (word <= WORD_SEL_LEAF_LAST)",
+        "(word >= WORD_SEL_LEAF_FIRST)  && (word <= WORD_SEL_LEAF_LAST - 10'd1)",
         "the last selection leaf unmapped",
     ),
     Mutant(

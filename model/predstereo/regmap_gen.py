@@ -1,0 +1,88 @@
+"""Generate the register map's RTL decode constants and its docs table from predstereo.regmap.
+
+    python -m predstereo.regmap_gen          rewrite the generated blocks
+    python -m predstereo.regmap_gen --check  exit 1 if a block differs (the test does the same)
+
+Each target file holds the generated text between a BEGIN and an END marker line;
+everything outside the markers is left alone.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .errors import InputError
+from .paths import REPO_ROOT
+from .regmap import REGISTERS
+
+RTL_FILE = REPO_ROOT / "rtl" / "predstereo_regs.v"
+DOC_FILE = REPO_ROOT / "docs" / "REGISTERS.md"
+RTL_MARKERS = ("  // BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit",
+               "  // END regmap")
+DOC_MARKERS = ("<!-- BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
+               "<!-- END regmap -->")
+WORD_BITS = 10  # paddr[11:2]
+
+
+def rtl_block() -> str:
+    """Word-index localparams: WORD_<NAME> for a register, WORD_<NAME>_FIRST/_LAST for an array."""
+    lines = []
+    for reg in REGISTERS:
+        first = reg.address // 4
+        if reg.count == 1:
+            lines.append(f"  localparam [{WORD_BITS - 1}:0] WORD_{reg.name:<16} = {WORD_BITS}'d{first};  "
+                         f"// {reg.address:#05x} {reg.access}")
+        else:
+            last = first + reg.count - 1
+            lines.append(f"  localparam [{WORD_BITS - 1}:0] WORD_{reg.name + '_FIRST':<16} = {WORD_BITS}'d{first};  "
+                         f"// {reg.address:#05x}, {reg.count} words, {reg.access}")
+            lines.append(f"  localparam [{WORD_BITS - 1}:0] WORD_{reg.name + '_LAST':<16} = {WORD_BITS}'d{last};")
+    return "\n".join(lines)
+
+
+def doc_block() -> str:
+    rows = ["| address | name | access | content |", "|---|---|---|---|"]
+    for reg in REGISTERS:
+        if reg.count == 1:
+            address, name = f"0x{reg.address:03X}", reg.name
+        elif reg.name == "FEATURE":
+            address, name = f"0x{reg.address:03X}–0x{reg.address + 4 * (reg.count - 1):03X}", f"FEATURE0..{reg.count - 1}"
+        else:
+            index = "i" if "NODE" in reg.name else "j"
+            address, name = f"0x{reg.address:03X} + 4{index}", f"{reg.name}[{index}]"
+        rows.append(f"| {address} | {name} | {reg.access} | {reg.content} |")
+    return "\n".join(rows)
+
+
+def splice(text: str, markers: tuple[str, str], block: str, path: Path) -> str:
+    begin, end = markers
+    if begin not in text or end not in text:
+        raise InputError(f"{path}: the generated-block markers are missing")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    return f"{head}{begin}\n{block}\n{end}{tail}"
+
+
+TARGETS = ((RTL_FILE, RTL_MARKERS, rtl_block), (DOC_FILE, DOC_MARKERS, doc_block))
+
+
+def stale() -> list[Path]:
+    """Files whose generated block differs from what the register map gives."""
+    return [path for path, markers, make in TARGETS
+            if splice(path.read_text(), markers, make(), path) != path.read_text()]
+
+
+def main(argv: list[str]) -> int:
+    if "--check" in argv:
+        out_of_date = stale()
+        for path in out_of_date:
+            print(f"{path}: the register map block is out of date (python -m predstereo.regmap_gen)", file=sys.stderr)
+        return 1 if out_of_date else 0
+    for path, markers, make in TARGETS:
+        path.write_text(splice(path.read_text(), markers, make(), path))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

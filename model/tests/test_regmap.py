@@ -1,0 +1,51 @@
+"""The register map is written once (predstereo.regmap): the RTL decode and the docs table are
+generated from it, and SPEC's own table must list the same registers at the same addresses."""
+
+from __future__ import annotations
+
+import itertools
+import re
+
+import pytest
+from predstereo import regmap
+from predstereo.paths import REPO_ROOT
+from predstereo.regmap_gen import DOC_FILE, RTL_FILE, stale
+
+SPEC = REPO_ROOT.parent / "shared" / "SPEC.md"
+
+
+def test_generated_blocks_are_current() -> None:
+    assert stale() == [], "run python -m predstereo.regmap_gen"
+
+
+def test_rtl_decodes_every_word_of_the_map() -> None:
+    """The RTL's constants equal the map's word addresses (a hand edit inside the block fails here too)."""
+    words = dict(re.findall(r"localparam \[9:0\] (WORD_\w+)\s*=\s*10'd(\d+);", RTL_FILE.read_text()))
+    for reg in regmap.REGISTERS:
+        if reg.count == 1:
+            assert int(words[f"WORD_{reg.name}"]) == reg.address // 4
+        else:
+            assert int(words[f"WORD_{reg.name}_FIRST"]) == reg.address // 4
+            assert int(words[f"WORD_{reg.name}_LAST"]) == reg.address // 4 + reg.count - 1
+
+
+def test_map_is_in_spec_order_without_overlaps() -> None:
+    spans = [(r.address, r.address + 4 * r.count) for r in regmap.REGISTERS]
+    assert spans == sorted(spans)
+    assert all(end <= start for (_, end), (start, _) in itertools.pairwise(spans))
+    assert regmap.CTRL == 0x008 and regmap.FEATURE0 == 0x020 and regmap.CONF_LEAF == 0x280
+
+
+@pytest.mark.skipif(not SPEC.is_file(), reason="SPEC.md lies beside the repository only in the developers' workspace")
+def test_spec_table_matches_the_map() -> None:
+    section = SPEC.read_text().split("## 5.", 1)[1].split("\n## ", 1)[0]
+    rows = re.findall(r"^\| (0x[0-9A-Fa-f]{3})[^|]*\| (\w+)", section, flags=re.M)
+    spec = [(int(address, 16), name.rstrip("0123456789")) for address, name in rows]
+    ours = [(r.address, r.name) for r in regmap.REGISTERS]
+    assert spec == ours, f"SPEC {spec} != regmap {ours}"
+
+
+def test_docs_table_lists_every_register() -> None:
+    text = DOC_FILE.read_text()
+    for reg in regmap.REGISTERS:
+        assert f"0x{reg.address:03X}" in text, reg.name
