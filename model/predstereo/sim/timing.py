@@ -61,6 +61,11 @@ def default_tree(profile: str) -> str:
     return "WALK" if profile == "AREA" else "PARALLEL"
 
 
+def predictor_clocks(tree: str) -> int:
+    """`start` to `valid` of predstereo_predictor."""
+    return 2 * WALK_PASS_CLOCKS + 1 if tree == "WALK" else 2 * PARALLEL_PASS_CLOCKS
+
+
 def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int | None = None) -> TopTiming:
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}")
@@ -70,7 +75,7 @@ def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int |
         # Pass 1 starts with the predictor (clock 0), pass 2 at pass 1's done; depth d of a
         # pass started in p is read in p + 1 + d, its leaf in p + 1 + TREE_DEPTH; valid is
         # registered from pass 2's done.
-        valid = 2 * WALK_PASS_CLOCKS + 1 + TOP_RESULT_REGISTER
+        valid = predictor_clocks(tree) + TOP_RESULT_REGISTER
         def lags(start: int) -> tuple[int, ...]:
             return tuple(valid - (start + 1 + d) - 1 for d in range(TREE_DEPTH + 1))
         selection, confidence = lags(0), lags(WALK_PASS_CLOCKS)
@@ -78,7 +83,7 @@ def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int |
     else:
         # Each pass captures its bank whole, a clock after its load: pass 1 loads in 0,
         # pass 2 a clock before pass 1's result, and valid follows pass 2's result.
-        valid = 2 * PARALLEL_PASS_CLOCKS + TOP_RESULT_REGISTER
+        valid = predictor_clocks(tree) + TOP_RESULT_REGISTER
         sel_capture, conf_capture = 1, PARALLEL_PASS_CLOCKS
         selection = (valid - sel_capture - 1,) * (TREE_DEPTH + 1)
         confidence = (valid - conf_capture - 1,) * (TREE_DEPTH + 1)

@@ -1,0 +1,77 @@
+"""predstereo_finaliser: frame sums in, the four features out, against the golden model's
+integer formulas (predstereo.features), for random and extreme sums, N = 0 and N = 2^24 - 1.
+
+Every run must take the same number of clocks whatever the data (the latency bound rests on
+that), and a `start` while busy must be ignored.
+"""
+
+from __future__ import annotations
+
+import cocotb
+import numpy as np
+import pytest
+from cocotb.triggers import FallingEdge
+from predstereo.features import features_from_sums
+from predstereo.sim.bench import start_clock_and_reset
+from predstereo.sim.runner import SIMULATORS
+from predstereo.sim.stimulus import bench_rng
+from tb_support import bench_parameters, run
+
+PIXEL_WIDTH = 24
+TOP_N = (1 << PIXEL_WIDTH) - 1
+RUN_LIMIT = 400  # clocks a run may take before the bench calls it a hang
+
+
+def frames(rng: np.random.Generator, count: int) -> list[tuple[int, np.ndarray, np.ndarray]]:
+    """(N, sums (2, 3), dark (2,)) with S <= 255 N and D <= N, as the accumulators give them."""
+    out = []
+    for n in [0, 1, 2, 21, TOP_N, TOP_N - 1] + [int(v) for v in rng.integers(1, TOP_N + 1, count)]:
+        sums = rng.integers(0, 255 * n + 1, (2, 3)) if n else np.zeros((2, 3), np.int64)
+        dark = rng.integers(0, n + 1, 2) if n else np.zeros(2, np.int64)
+        if n and rng.random() < 0.3:
+            sums[:] = 255 * n  # white: the largest means
+        out.append((n, sums, dark))
+    return out
+
+
+@cocotb.test(timeout_time=200, timeout_unit="ms")
+async def features_match(dut: object) -> None:
+    rng, seed = bench_rng(61)
+    dut._log.info("seed %d", seed)
+    dut.start.value = 0
+    await start_clock_and_reset(dut)
+    run_clocks = set()
+    for n, sums, dark in frames(rng, 60):
+        dut.pixels.value = n
+        for side, name in enumerate(("l", "r")):
+            for channel, colour in enumerate(("red", "green", "blue")):
+                getattr(dut, f"sum_{name}_{colour}").value = int(sums[side, channel])
+            getattr(dut, f"dark_{name}").value = int(dark[side])
+        dut.start.value = 1
+        await FallingEdge(dut.clk)
+        clocks = 1
+        dut.start.value = int(rng.random() < 0.5)  # a start while busy must change nothing
+        while not int(dut.done.value):
+            assert int(dut.busy.value) == 1, f"busy low {clocks} clocks into a run, before done"
+            await FallingEdge(dut.clk)
+            dut.start.value = int(rng.random() < 0.2)
+            clocks += 1
+            assert clocks < RUN_LIMIT, "no done"
+        dut.start.value = 0
+        run_clocks.add(clocks)
+        b, k = features_from_sums(np.array([n]), sums[None], dark[None])
+        got = [int(dut.brightness_l.value), int(dut.dark_share_l.value), int(dut.brightness_r.value), int(dut.dark_share_r.value)]
+        want = [int(b[0, 0]), int(k[0, 0]), int(b[0, 1]), int(k[0, 1])]
+        assert got == want, f"N={n}, sums={sums.tolist()}, dark={dark.tolist()}: RTL {got}, model {want}"
+        await FallingEdge(dut.clk)
+        assert int(dut.busy.value) == 0 and int(dut.done.value) == 0, "busy or done after a run"
+        for _ in range(int(rng.integers(0, 3))):
+            await FallingEdge(dut.clk)
+    assert len(run_clocks) == 1, f"runs took {sorted(run_clocks)} clocks: the run length must not depend on the data"
+    dut._log.info("every run: %d clocks from start to done", run_clocks.pop())
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("squarer", ["SERIAL", "LUT"])
+def test_finaliser(sim: str, squarer: str) -> None:
+    run("predstereo_finaliser", __file__, sim, bench_parameters(SQUARER=squarer))

@@ -1,0 +1,120 @@
+"""predstereo_frame_acc, both forms (staged running totals and clearing accumulators): random
+lines in, each frame's snapshot out at its handover, against a plain Python sum of the lines
+the count stage takes (a line is taken while N stays within PIXEL_WIDTH bits; the first one past
+it flags overflow, and so do the rest).
+
+A model finaliser is busy for a random time after each start. The source keeps the datapath's
+rule: after a frame's last line, the next frame's first line waits for the handover (it may
+arrive in the handover clock itself).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cocotb
+import numpy as np
+import pytest
+from cocotb.triggers import FallingEdge
+from predstereo.sim.bench import bench_params, start_clock_and_reset
+from predstereo.sim.runner import SIMULATORS
+from predstereo.sim.stimulus import bench_rng
+from tb_support import run
+
+CHANNELS = ("l_red", "l_green", "l_blue", "r_red", "r_green", "r_blue")
+
+
+@dataclass
+class Line:
+    pixels: int
+    sums: list[int]   # CHANNELS order
+    dark: tuple[int, int]
+    proto: bool
+
+
+def random_frame(rng: np.random.Generator, lines: int) -> list[Line]:
+    out = []
+    for _ in range(lines):
+        pixels = int(rng.choice([0, 21, int(rng.integers(1, 22))], p=[0.1, 0.5, 0.4]))
+        sums = [int(rng.integers(0, 255 * pixels + 1)) for _ in CHANNELS]
+        out.append(Line(pixels, sums, (int(rng.integers(0, pixels + 1)), int(rng.integers(0, pixels + 1))), rng.random() < 0.03))
+    return out
+
+
+def expected(frame: list[Line], width: int) -> dict[str, int | bool]:
+    limit, raw, n, overflow = (1 << width) - 1, 0, 0, False
+    sums, dark = [0] * len(CHANNELS), [0, 0]
+    for line in frame:
+        raw += line.pixels
+        if line.pixels and (overflow or raw > limit):
+            overflow = True
+            continue
+        n += line.pixels
+        sums = [s + v for s, v in zip(sums, line.sums, strict=True)]
+        dark = [dark[0] + line.dark[0], dark[1] + line.dark[1]]
+    return {"pixels": n, **dict(zip(CHANNELS, sums, strict=True)), "l_dark": dark[0], "r_dark": dark[1],
+            "proto": any(line.proto for line in frame), "overflow": overflow}
+
+
+def drive(dut: object, line: Line | None, last: bool = False) -> None:
+    dut.line_valid.value = int(line is not None)
+    dut.line_has_pixels.value = int(line is not None and line.pixels > 0)
+    dut.line_last.value = int(last)
+    dut.line_proto_error.value = int(line is not None and line.proto)
+    dut.line_pixels.value = line.pixels if line else 0
+    for name, value in zip(CHANNELS, line.sums if line else [0] * 6, strict=True):
+        getattr(dut, f"line_{name}").value = value
+    dut.line_l_dark.value = line.dark[0] if line else 0
+    dut.line_r_dark.value = line.dark[1] if line else 0
+
+
+@cocotb.test(timeout_time=200, timeout_unit="ms")
+async def frames_match(dut: object) -> None:
+    width = int(bench_params().get("PIXEL_WIDTH", 24))
+    rng, seed = bench_rng(63)
+    dut._log.info("seed %d", seed)
+    dut.finaliser_busy.value = 0
+    drive(dut, None)
+    await start_clock_and_reset(dut)
+    sizes = [1, 1, 2, 3, 60, 1, 120] + [int(rng.integers(1, 90)) for _ in range(30)]
+    frames = [random_frame(rng, lines) for lines in sizes]
+    snapshots: list[dict[str, int | bool]] = []
+    busy_left = 0
+    queue = [(line, index == len(frame) - 1) for frame in frames for index, line in enumerate(frame)]
+    waiting = False  # a last line went in and its frame has not been handed over yet
+    clock = 0
+    while len(snapshots) < len(frames):
+        clock += 1
+        assert clock < 100_000, f"{len(snapshots)} of {len(frames)} frames after {clock} clocks"
+        handover = int(dut.handover.value)
+        if int(dut.finaliser_start.value):
+            snapshots.append({"pixels": int(dut.snap_pixels.value),
+                              **{name: int(getattr(dut, f"snap_{name}").value) for name in CHANNELS},
+                              "l_dark": int(dut.snap_l_dark.value), "r_dark": int(dut.snap_r_dark.value),
+                              "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))})
+            busy_left = int(rng.choice([0, 1, 5, int(rng.integers(0, 300))]))
+        dut.finaliser_busy.value = int(busy_left > 0)
+        busy_left = max(0, busy_left - 1)
+        if handover:
+            waiting = False
+        if queue and not waiting and rng.random() < 0.85:
+            line, last = queue.pop(0)
+            drive(dut, line, last)
+            waiting = last
+        else:
+            drive(dut, None)
+        await FallingEdge(dut.clk)
+    for index, (frame, got) in enumerate(zip(frames, snapshots, strict=True)):
+        want = expected(frame, width)
+        assert got == want, f"frame {index} ({len(frame)} lines): RTL {got}, model {want}"
+    overflowed = sum(bool(s["overflow"]) for s in snapshots)
+    dut._log.info("%d frames, %d of them overflowed", len(frames), overflowed)
+    if width <= 12:
+        assert overflowed, "no frame reached the overflow at this width"
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("clearing", [0, 1])
+@pytest.mark.parametrize("width", [10, 24])
+def test_frame_acc(sim: str, clearing: int, width: int) -> None:
+    run("predstereo_frame_acc", __file__, sim, {"CLEARING": clearing, "PIXEL_WIDTH": width, "LINE_WIDTH": 13, "COUNT_WIDTH": 6})

@@ -1,0 +1,72 @@
+"""predstereo_predictor, both tree forms: the two passes on random banks against the golden
+model's predict() (label, confidence, low_conf), with CONF_MIN on both sides of the confidence.
+
+`valid` must come exactly the predictor's latency after `start` (predstereo.sim.timing, from
+the RTL's constants), with `busy` high until then.
+"""
+
+from __future__ import annotations
+
+import cocotb
+import pytest
+from cocotb.triggers import FallingEdge
+from predstereo.predictor import predict
+from predstereo.sim.bench import bench_params, start_clock_and_reset
+from predstereo.sim.randtree import arbitrary_tree, fitted_pair
+from predstereo.sim.runner import SIMULATORS
+from predstereo.sim.stimulus import bench_rng
+from predstereo.sim.timing import predictor_clocks
+from predstereo.treefiles import TreePair, node_words
+from tb_support import run
+
+
+def pack(values: list[int], width: int) -> int:
+    return sum(int(v) << (width * i) for i, v in enumerate(values))
+
+
+def load(dut: object, pair: TreePair, conf_min: int) -> None:
+    dut.sel_nodes.value = pack(node_words(pair.selection), 23)
+    dut.sel_leaves.value = pack([v & 1 for v in pair.selection.leaf_value], 1)
+    dut.conf_nodes.value = pack(node_words(pair.confidence), 23)
+    dut.conf_leaves.value = pack(list(pair.confidence.leaf_value), 8)
+    dut.conf_min.value = conf_min
+
+
+@cocotb.test(timeout_time=200, timeout_unit="ms")
+async def passes_match(dut: object) -> None:
+    rng, seed = bench_rng(62)
+    dut._log.info("seed %d", seed)
+    latency = predictor_clocks(str(bench_params().get("TREE", "PARALLEL")))
+    dut.start.value = 0
+    await start_clock_and_reset(dut)
+    for index in range(40):
+        if index % 2:
+            pair, _, _, x = fitted_pair(rng)
+            x = x[rng.integers(0, len(x), 8)]
+        else:
+            pair = TreePair(arbitrary_tree(rng, 1), arbitrary_tree(rng, 100))
+            x = rng.integers(0, 1 << 20, (8, 4))
+        for row in x:
+            conf_min = int(rng.integers(0, 101))
+            load(dut, pair, conf_min)
+            want = predict(pair, row, conf_min)
+            dut.features.value = pack(list(row), 20)
+            dut.start.value = 1
+            await FallingEdge(dut.clk)
+            dut.start.value = 0
+            for clock in range(1, latency):
+                assert int(dut.valid.value) == 0, f"valid {latency - clock} clocks early"
+                assert int(dut.busy.value) == 1, f"busy low {clock} clocks after start"
+                await FallingEdge(dut.clk)
+            assert int(dut.valid.value) == 1, f"no valid {latency} clocks after start"
+            got = (int(dut.label.value), int(dut.confidence.value), int(dut.low_conf.value))
+            expected = (int(want.label[0]), int(want.confidence[0]), int(want.low_conf[0]))
+            assert got == expected, f"features {list(row)}, CONF_MIN {conf_min}: RTL {got}, model {expected}"
+            await FallingEdge(dut.clk)
+            assert int(dut.valid.value) == 0, "valid is a one-clock pulse"
+
+
+@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("tree", ["PARALLEL", "WALK"])
+def test_predictor(sim: str, tree: str) -> None:
+    run("predstereo_predictor", __file__, sim, {"TREE": tree})
