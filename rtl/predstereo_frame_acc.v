@@ -1,18 +1,13 @@
-// Frame accumulators with a snapshot buffer (the "double buffer" of SPEC
-// section 6), in three register stages so that each clock holds at most
-// one carry chain or one wide fan-out:
-//   count stage   the frame's raw running pixel count decides, line by
-//                 line, whether the line is taken (N stays <= 2^PIXEL_WIDTH-1)
-//   gate stage    a line not taken becomes an all-zero addend
-//   sum stage     running totals over all frames; a frame's last line
-//                 leaves its end there (frame_ready), and the handover
-//                 moves end minus start into the snapshot the finaliser
-//                 reads, while the totals already take the next frame
-// With CLEARING = 1 (the area profile) the three stages are one: the
-// count decides and the line adds in the same clock, into accumulators
-// that restart at the handover, with no running totals and no base.
-// If the finaliser is still busy with the frame before, the finished frame
-// waits; the stream is held off upstream, so no line arrives meanwhile.
+// Frame accumulators and the snapshot the finaliser reads (SPEC section 6's
+// double buffer): the sums, N and the error flags of each frame, a line a
+// clock. A line is taken while N stays within PIXEL_WIDTH bits; the first
+// one past it flags the frame's overflow. A finished frame waits here while
+// the finaliser is busy with the one before (upstream holds the stream off
+// meanwhile), then moves into the snapshot at the handover.
+// CLEARING = 0 (speed profile): count, gate and sum stages, running totals
+// and a base (the snapshot is end minus base); CLEARING = 1 (area profile):
+// one stage, accumulators that restart at the handover. docs/TIMING.md says
+// why the speed profile's form looks as it does.
 `default_nettype none
 
 module predstereo_frame_acc #(
@@ -40,7 +35,7 @@ module predstereo_frame_acc #(
     // Hand-over to the finaliser.
     input  wire                      finaliser_busy,
     output wire                      finaliser_free,
-    output wire                      finaliser_free_next,  // finaliser_free of the next clock
+    output wire                      finaliser_free_next,  // finaliser_free of the next clock: the datapath computes its registered tready a clock ahead
     output wire                      handover,
     output wire                      finaliser_start,
     output wire [PIXEL_WIDTH-1:0]    snap_pixels,
@@ -62,17 +57,10 @@ module predstereo_frame_acc #(
   localparam integer TOTAL_WIDTH = 3 * PIXEL_WIDTH + 6 * SUM_WIDTH;
 
   // ---------------------------------------------------------- count stage
-  // The raw count runs over every line of the frame, taken or not. A line
-  // is taken while it keeps the count within range; the first one past it
-  // sets the frame's overflow (sticky, so a raw count that goes on and
-  // wraps cannot clear it). The chain's top bit (past_top) goes straight
-  // into flop data inputs: everything else those flops need comes from
-  // registers, as their enables and synchronous set/reset, so no LUT sits
-  // behind the carry chain. The clears are written as a reset over the
-  // enable, the ECP5 flop's own (its LSR wins over CE); a reset under the
-  // enable would cost LUT levels in front of LSR.
-  // past_top can only rise on a line with pixels (raw_q's top bit was 0
-  // before it), so the flag's update need not look at line_has_pixels.
+  // The raw count runs over every line of the frame, taken or not; the
+  // overflow flag is sticky, so a raw count that goes on and wraps cannot
+  // clear it. past_top can only rise on a line with pixels (raw_q's top bit
+  // was 0 before it), so the flag's update need not look at line_has_pixels.
   reg  [PIXEL_WIDTH:0] raw_q;
   reg                  raw_overflow_q;
   wire [PIXEL_WIDTH:0] raw_next  = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
@@ -238,14 +226,8 @@ module predstereo_frame_acc #(
 
   // free_q is the finaliser's state a clock late, and never optimistic: a
   // handover makes it 0 at once, and it turns 1 the clock after the
-  // finaliser drops busy. handover enables the 528 base and snapshot
-  // flops: it is a register of its own, high in the first clock with a
-  // finished frame (ready_q) and free_q, computed a clock ahead from
-  // ready_next and free_q (free_q a clock old is safe: a handover makes
-  // it 0 from the next clock on, and only a handover makes the finaliser
-  // busy). free_next would be exact but brings the finaliser's busy, from
-  // across the die, two LUT levels before handover_q. The late clock only
-  // delays a frame that waits, by two clocks after the finaliser is done.
+  // finaliser drops busy. handover is a register, computed a clock ahead
+  // from ready_next and free_q.
   reg  free_q;
   wire free_next  = !finaliser_busy && !start_q && !handover_q;
   // A waiting frame keeps its flags (no line arrives then).

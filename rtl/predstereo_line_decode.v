@@ -71,15 +71,11 @@ module predstereo_line_decode #(
   assign pixel_count = count_ok ? count_q : 5'd0;
   assign proto_error = !(count_ok && eof_ok_q);
 
-  // Slot s of a mask is (count > s). With count = 8h + l and s = 8k + j
-  // that is h > k, or h == k and l > j. The count is split into those
-  // terms a clock early, from the next beat's count, so each mask bit is one
-  // 3-input LUT on registers that each drive at most 8 of them: the plain
-  // 5-input compare put 21 LUTs on every count bit, and synthesis chained
-  // them. A line whose counts are bad carries pixel_count 0 and is never
-  // accumulated, so what its masks say does not matter. Each mask is built
-  // in copies, one per channel, each from its own registered terms: one mask
-  // bit gating all 25 bits of a pixel could not reach them within a clock.
+  // Slot s of a mask is (count > s). The registered form builds it from
+  // terms of the next beat's count, registered in copies, one per channel
+  // (docs/TIMING.md says why). A line whose counts are bad carries
+  // pixel_count 0 and is never accumulated, so what its masks say does not
+  // matter.
   localparam integer OCTETS    = (PIXELS_PER_LINE + 7) / 8;  // groups of 8 slots (h takes 0..3)
   localparam integer TERM_BITS = 2 * OCTETS + 7;               // h > k, h == k per octet; l > j for j < 7
 
@@ -105,19 +101,22 @@ module predstereo_line_decode #(
   genvar slot, copy;
   generate
     if (REGISTERED != 0) begin : g_registered
+      wire [MASK_COPIES*2*TERM_BITS-1:0] terms_q;
+      predstereo_copies #(
+          .WIDTH (2 * TERM_BITS),
+          .COPIES(MASK_COPIES)
+      ) u_terms (
+          .clk(clk),
+          .d  ({count_terms(next_count_r), count_terms(next_count_l)}),
+          .q  (terms_q)
+      );
       for (copy = 0; copy < MASK_COPIES; copy = copy + 1) begin : g_copy
-        // `keep`: the copies share their inputs, and merging them is the
-        // fan-out this split exists to avoid.
-        (* keep *) reg [TERM_BITS-1:0] terms_l_q;
-        (* keep *) reg [TERM_BITS-1:0] terms_r_q;
-        always @(posedge clk) begin
-          terms_l_q <= count_terms(next_count_l);
-          terms_r_q <= count_terms(next_count_r);
-        end
+        wire [TERM_BITS-1:0] terms_l = terms_q[copy*2*TERM_BITS +: TERM_BITS];
+        wire [TERM_BITS-1:0] terms_r = terms_q[copy*2*TERM_BITS + TERM_BITS +: TERM_BITS];
         for (slot = 0; slot < PIXELS_PER_LINE; slot = slot + 1) begin : g_slot
           always @(posedge clk) begin
-            slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_l_q, slot);
-            slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_r_q, slot);
+            slot_valid_l_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_l, slot);
+            slot_valid_r_q[copy*PIXELS_PER_LINE + slot] <= slot_covered(terms_r, slot);
           end
         end
       end

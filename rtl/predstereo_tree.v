@@ -3,22 +3,13 @@
 // one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and
 // 2i+2); go left when x[feature] <= threshold. Features 5..7 read as 0.
 //
-// It holds two banks and runs one pass on either. The pass is cut into
-// register stages so that no clock carries more than one carry chain or
-// one LUT level after a route (200 MHz on an ECP5):
-//   0     load, bank      registered, in copies (see below)
-//   1     bank capture    node words and leaves of the chosen bank
-//   2     operand halves  each node's candidates, two of five each side
-//   3     operand         the two halves ORed: the node's feature value
-//   4     compare         31 x (operand > threshold)
-//   5..9  multiplexers    one tree depth a clock, from the leaves up
-// The captured bank holds until the next load. Features are registered in
-// copies before stage 2 (one copy could not reach all 31 operand
-// selectors within a clock), the label is not: a feature vector presented
-// in clock c (one a clock if wanted) comes out in clock c + 9, together
-// with the label presented in c + 1. A pass started by `load` in clock c
-// captures the bank at the end of c + 1, reads its features in c + 1 and
-// its label in c + 2, and has its result in c + 10.
+// It holds two banks and runs one pass on either, as a 9-stage pipeline
+// (the speed profile's tree; docs/TIMING.md lists the stages and why):
+// a feature vector presented in clock c (one a clock if wanted) comes out
+// in clock c + 9, together with the label presented in c + 1. A pass
+// started by `load` in clock c captures the bank at the end of c + 1,
+// reads its features in c + 1 and its label in c + 2, and has its result
+// in c + 10. The captured bank holds until the next load.
 `default_nettype none
 
 module predstereo_tree #(
@@ -51,16 +42,23 @@ module predstereo_tree #(
 
   // `load` and `bank` are registered here in COPIES copies, each steering
   // a share of the ~1030 capture flops: one register could not reach them
-  // all within a clock. `keep` stops synthesis from merging the copies.
+  // all within a clock.
   localparam integer COPIES = 8;  // 4 for the node words, 4 for the leaves
-  reg [COPIES-1:0] load_q, bank_q;
+  wire [COPIES-1:0]   load_q, bank_q;
+  wire [2*COPIES-1:0] load_bank_copies;
+  predstereo_copies #(
+      .WIDTH (2),
+      .COPIES(COPIES)
+  ) u_load_copies (
+      .clk(clk),
+      .d  ({bank, load}),
+      .q  (load_bank_copies)
+  );
   genvar c;
   generate
     for (c = 0; c < COPIES; c = c + 1) begin : g_copy
-      (* keep *) always @(posedge clk) begin
-        load_q[c] <= load;
-        bank_q[c] <= bank;
-      end
+      assign load_q[c] = load_bank_copies[2*c];
+      assign bank_q[c] = load_bank_copies[2*c + 1];
     end
   endgenerate
 
@@ -78,13 +76,15 @@ module predstereo_tree #(
 
   // ---------------------------- stages 2 to 4: operands, comparators
   localparam integer FEATURE_COPIES = 4;  // one per 8 nodes
-  reg [FEATURE_COPIES*4*FEATURE_WIDTH-1:0] features_q;
-  genvar k;
-  generate
-    for (k = 0; k < FEATURE_COPIES; k = k + 1) begin : g_features
-      (* keep *) always @(posedge clk) features_q[k*4*FEATURE_WIDTH +: 4*FEATURE_WIDTH] <= features;
-    end
-  endgenerate
+  wire [FEATURE_COPIES*4*FEATURE_WIDTH-1:0] features_q;
+  predstereo_copies #(
+      .WIDTH (4 * FEATURE_WIDTH),
+      .COPIES(FEATURE_COPIES)
+  ) u_feature_copies (
+      .clk(clk),
+      .d  (features),
+      .q  (features_q)
+  );
 
   reg [30:0] go_right_q;
 
