@@ -1,7 +1,8 @@
 // The fan-out copy register: COPIES registered copies of one signal, each
 // to drive a share of a wide fan-out that one flop could not reach within
-// a clock on an FPGA (docs/TIMING.md). `keep` stops synthesis from merging
-// the copies back into one flop, which is what it would otherwise do.
+// a clock on an FPGA (docs/TIMING.md). `keep` on the flops' process (on
+// the reg alone is not enough) stops Yosys from merging the copies back
+// into one flop, which it otherwise does.
 // COPIES 1 is a plain register.
 `default_nettype none
 
@@ -21,7 +22,7 @@ module predstereo_copies #(
     end
     for (c = 0; c < COPIES; c = c + 1) begin : g_copy
       (* keep *) reg [WIDTH-1:0] copy_q;
-      always @(posedge clk) copy_q <= d;
+      (* keep *) always @(posedge clk) copy_q <= d;
       assign q[c*WIDTH +: WIDTH] = copy_q;
     end
   endgenerate
