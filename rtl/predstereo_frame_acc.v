@@ -13,7 +13,7 @@
 module predstereo_frame_acc #(
     parameter integer PIXEL_WIDTH = 24,  // width of N; more pixels is an overflow
     parameter integer LINE_WIDTH  = 13,  // width of one line's channel sum
-    parameter integer COUNT_WIDTH = 5,   // width of one line's pixel and dark counts (a line adds below 2^COUNT_WIDTH)
+    parameter integer COUNT_WIDTH = 5,   // width of one line's pixel and dark counts
     parameter integer CLEARING    = 0    // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
 ) (
     input  wire                      clk,
@@ -59,35 +59,17 @@ module predstereo_frame_acc #(
   // ---------------------------------------------------------- count stage
   // The raw count runs over every line of the frame, taken or not; the
   // overflow flag is sticky, so a raw count that goes on and wraps cannot
-  // clear it. past_top can only rise on a line with pixels (the count's top bit
+  // clear it. past_top can only rise on a line with pixels (raw_q's top bit
   // was 0 before it), so the flag's update need not look at line_has_pixels.
-  // The count is kept as a high and a low part: a line adds less than
-  // 2^COUNT_WIDTH, so the high part only ever steps by one, and its next
-  // value is kept ready beside it (raw_high_plus_q = raw_high_q + 1). The
-  // top bit of the new count is then the short low part's carry choosing
-  // between two registers, instead of the end of a PIXEL_WIDTH + 1 bit
-  // carry chain (the speed profile's worst path, docs/TIMING.md).
-  localparam integer LOW_WIDTH  = COUNT_WIDTH;
-  localparam integer HIGH_WIDTH = PIXEL_WIDTH + 1 - LOW_WIDTH;
-  reg  [LOW_WIDTH-1:0]  raw_low_q;
-  reg  [HIGH_WIDTH-1:0] raw_high_q, raw_high_plus_q;
-  reg                   raw_overflow_q;
-  wire [LOW_WIDTH:0]    low_sum   = {1'b0, raw_low_q} + {1'b0, line_pixels};
-  wire                  carry     = low_sum[LOW_WIDTH];
-  wire                  past_top  = carry ? raw_high_plus_q[HIGH_WIDTH-1] : raw_high_q[HIGH_WIDTH-1];
-  wire                  count_end = rst || (line_valid && line_last);
+  reg  [PIXEL_WIDTH:0] raw_q;
+  reg                  raw_overflow_q;
+  wire [PIXEL_WIDTH:0] raw_next  = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
+  wire                 past_top  = raw_next[PIXEL_WIDTH];
+  wire                 count_end = rst || (line_valid && line_last);
+
   always @(posedge clk) begin
-    if (count_end) begin
-      raw_low_q       <= {LOW_WIDTH{1'b0}};
-      raw_high_q      <= {HIGH_WIDTH{1'b0}};
-      raw_high_plus_q <= {{(HIGH_WIDTH-1){1'b0}}, 1'b1};
-    end else if (line_valid) begin
-      raw_low_q <= low_sum[LOW_WIDTH-1:0];
-      if (carry) begin
-        raw_high_q      <= raw_high_plus_q;
-        raw_high_plus_q <= raw_high_plus_q + {{(HIGH_WIDTH-1){1'b0}}, 1'b1};
-      end
-    end
+    if (count_end)       raw_q <= {(PIXEL_WIDTH+1){1'b0}};
+    else if (line_valid) raw_q <= raw_next;
   end
   always @(posedge clk) begin
     if (count_end)                            raw_overflow_q <= 1'b0;
