@@ -38,6 +38,11 @@ TARGET_MHZ = 200
 NEAR_CRITICAL_GROUPS = 8  # register-to-register groups within 0.4 ns of the target period, worst first
 
 
+def file_tag(build: str) -> str:
+    """The build's name as a file stem (yowasp tools and scripts take no spaces)."""
+    return "ecp5_" + "".join(c if c.isalnum() else "_" for c in build)
+
+
 def synth_ecp5(tag: str, params: dict, folder: Path, top: str = "predstereo_top") -> None:
     lines = [*elaboration(top, params, folder), f"synth_ecp5 -top {top} -json {tag}.json"]
     yosys("\n".join(lines) + "\n", folder, f"{tag}_synth")
@@ -100,11 +105,11 @@ def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "pred
         result["builds"] = json.loads(previous.read_text()).get("builds", {})
     for name, params in builds.items():
         print(f"synth_ecp5 {name} ...", file=sys.stderr, flush=True)
-        synth_ecp5(f"ecp5_{name}", params, folder, top)
-        result["builds"][name] = seeds_summary(f"ecp5_{name}", name, seeds, folder, BASE_GRADE)
+        synth_ecp5(file_tag(name), params, folder, top)
+        result["builds"][name] = seeds_summary(file_tag(name), name, seeds, folder, BASE_GRADE)
     for name, (build, speed) in grades.items():
         if build in builds:
-            result["builds"][name] = seeds_summary(f"ecp5_{build}", name, seeds, folder, speed)
+            result["builds"][name] = seeds_summary(file_tag(build), name, seeds, folder, speed)
     default = "SERIAL" if "SERIAL" in result["builds"] else next(iter(result["builds"]))
     result["fmax_mhz"] = result["builds"][default]["median_fmax_mhz"]
     result["fmax_build"] = default
