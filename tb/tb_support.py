@@ -15,6 +15,11 @@ from predstereo.sim.runner import run_bench
 BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP"}
 
 
+def pack(values: Sequence[int], width: int) -> int:
+    """Values as one bus word, element i in bits [width*i +: width]."""
+    return sum(int(v) << (width * i) for i, v in enumerate(values))
+
+
 def with_product_table(params: dict[str, Any], mode: str) -> dict[str, Any]:
     """The product table's absolute path, for a squarer in the table mode."""
     return {**params, "ROM_FILE": str(PRODUCT_MEM)} if mode == "LUT" else dict(params)

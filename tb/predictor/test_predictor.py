@@ -17,11 +17,7 @@ from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from predstereo.sim.timing import predictor_clocks
 from predstereo.treefiles import TreePair, node_words
-from tb_support import run
-
-
-def pack(values: list[int], width: int) -> int:
-    return sum(int(v) << (width * i) for i, v in enumerate(values))
+from tb_support import pack, run
 
 
 def load(dut: object, pair: TreePair, conf_min: int) -> None:

@@ -17,17 +17,13 @@ from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-from tb_support import run
+from tb_support import pack, run
 
 TREES_PER_KIND = 12
 # Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their
 # register copies, then stages 2..9); the label, read in stage 2, a clock later.
 FEATURES_TO_LEAF = 9
 LABEL_TO_LEAF = 8
-
-
-def pack(values: list[int], width: int) -> int:
-    return sum(int(v) << (width * i) for i, v in enumerate(values))
 
 
 async def load(dut: object, tree: CompleteTree, bank: int, other: CompleteTree) -> None:

@@ -18,13 +18,9 @@ from predstereo.sim.stimulus import bench_rng
 from predstereo.sim.timing import WALK_PASS_CLOCKS
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-from tb_support import run
+from tb_support import pack, run
 
 TREES_PER_KIND = 10
-
-
-def pack(values: list[int], width: int) -> int:
-    return sum(int(v) << (width * i) for i, v in enumerate(values))
 
 
 def put(dut: object, bank: int, tree: CompleteTree) -> None:
