@@ -1,16 +1,20 @@
-// Formal check: predstereo_predictor's control. For any start pattern its
-// contract allows (no start while busy, none in reset), `valid` is high in
-// exactly the clocks 20 after a start, so each start gives one result and
+// Formal check: predstereo_predictor's control, either tree. For any start
+// pattern its contract allows (no start while busy, none in reset),
+// `valid` is high in exactly the clocks LATENCY after a start (20 for the
+// parallel tree, 15 for the walk), so each start gives one result and
 // nothing else gives any; `busy` is high exactly while a start is under
-// way. `rst` is high in the first clock only. The tree, the banks and the
+// way. `rst` is high in the first clock and free after it: a reset drops
+// what is under way (the top's block reset). The tree, the banks and the
 // features are free: valid and busy do not depend on them, and the proof
-// shows it. With the top's valid_q <= pred_valid and the datapath giving
-// one feat_valid per frame (tb/datapath), this is result_valid once per
-// frame taken.
+// shows it. formal/predictor_contract.v is this, as a module the
+// end-to-end proof (formal/top_latency.sby) reads in its place.
 `default_nettype none
 
-module predictor_check (
+module predictor_check #(
+    parameter [63:0] TREE = "PARALLEL"  // the tree under proof
+) (
     input wire         clk,
+    input wire         rst_in,          // a reset in any clock (the top's block reset)
     input wire         start,
     input wire [79:0]  features,
     input wire [712:0] sel_nodes,
@@ -20,17 +24,20 @@ module predictor_check (
     input wire [7:0]   conf_min
 );
 
-  localparam integer LATENCY = 20;  // start to valid (rtl/predstereo_predictor.v)
+  localparam integer LATENCY = (TREE == "WALK") ? 15 : 20;  // start to valid (model/predstereo/sim/timing.py predictor_clocks)
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;
+  wire rst = first || rst_in;
 
   wire       busy, valid, label, low_conf;
   wire [7:0] confidence;
 
-  predstereo_predictor dut (
+  predstereo_predictor #(
+      .TREE(TREE)
+  ) dut (
       .clk        (clk),
-      .rst        (first),
+      .rst        (rst),
       .start      (start),
       .features   (features),
       .sel_nodes  (sel_nodes),
@@ -47,10 +54,10 @@ module predictor_check (
 
   // started[p]: a start p + 1 clocks ago.
   reg [LATENCY-1:0] started = {LATENCY{1'b0}};
-  always @(posedge clk) started <= {started[LATENCY-2:0], start && !first};
+  always @(posedge clk) started <= rst ? {LATENCY{1'b0}} : {started[LATENCY-2:0], start};
 
   always @* begin
-    assume (!(start && (first || busy)));
+    assume (!(start && busy && !rst));  // a start in a reset clock is dropped with the rest
     if (!first) begin
       assert (valid == started[LATENCY-1]);
       assert (busy == |started[LATENCY-2:0]);

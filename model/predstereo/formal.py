@@ -74,9 +74,13 @@ PROOFS = (
     Proof("divider.fixed_d6q5", "6/5 bits: quotient = floor(a/b), the finaliser's start pattern (BMC over it)", True),
     Proof("divider.fixed_d4q6", "4/6 bits: as above (BMC over it)", True),
     Proof("divider.control", "24/20 bits (real): done exactly 41 clocks after each start, any legal pattern (k-induction)", True),
-    Proof("predictor", "predictor: valid exactly 20 clocks after each start and never else, busy while one runs (k-induction)", True),
+    Proof("predictor.parallel", "parallel tree: valid exactly 20 clocks after each start, never else; busy meanwhile; any resets", True),
+    Proof("predictor.walk", "tree walk: the same, 15 clocks (k-induction)", True),
+    Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("top_protocol", "top: no tvalid->tready path; APB3 pready/pslverr/reads; reset values, idle after rst (BMC 12)", True),
+    Proof("top_latency.area", "area profile: one result_valid per frame taken, in order, <= 467 clocks after its last beat", True),
+    Proof("top_latency.speed", "speed profile: the same, <= 480 clocks (SPEC: 512)", False),
 )
 
 
@@ -138,6 +142,8 @@ def run_sby(config: Path, task: str | None, workdir: Path, name: str) -> Outcome
     seconds = time.monotonic() - begin
     status_file = workdir / "status"
     status = status_file.read_text().split()[0] if status_file.exists() else ""
+    if status == "UNKNOWN":  # induction found no proof: the property is not shown to hold
+        status = "FAIL"
     if status not in ("PASS", "FAIL", "ERROR"):
         status = "PASS" if done.returncode == 0 else "ERROR"
     if status == "PASS" and done.returncode != 0:

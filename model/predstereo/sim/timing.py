@@ -29,6 +29,13 @@ TOP_RESULT_REGISTER = 1
 # clocks, 8 division starts 21 clocks apart, one division, the squarer and the weighting)
 # and the feature register.
 FINALISER_PATH = 224
+# rtl/predstereo_finaliser.v: a start taken while idle to `done` (formal/finaliser.sby proves it
+# from any state); the count stage and the feature register make up FINALISER_PATH.
+FINALISER_RUN = FINALISER_PATH - 2
+# formal/top_latency.sv: clocks a finished frame can wait on an idle finaliser (its free
+# register, then the handover), past the run ahead of it.
+WAIT_IDLE = 3
+SPEC_LATENCY = 512  # SPEC section 6: result_valid at most this long after the last beat
 # Registers a SPEED build adds on that path: the beat and line registers, and the
 # accumulators' gate and addend stages.
 SPEED_STAGES = 4
@@ -88,6 +95,17 @@ def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int |
         selection = (valid - sel_capture - 1,) * (TREE_DEPTH + 1)
         confidence = (valid - conf_capture - 1,) * (TREE_DEPTH + 1)
         conf_min = confidence[0]
-    staged = SPEED_STAGES if profile == "SPEED" else 0
-    latency = staged + tree_latency(tree_pipe) + FINALISER_PATH + valid
+    latency = front_clocks(profile, tree_pipe) + FINALISER_PATH + valid
     return TopTiming(selection, confidence, conf_min, latency)
+
+
+def front_clocks(profile: str = "SPEED", tree_pipe: int | None = None) -> int:
+    """Last beat's handshake to its line at the accumulators' gate (formal/top_latency.sv FRONT_CLOCKS)."""
+    tree_pipe = default_tree_pipe(profile) if tree_pipe is None else tree_pipe
+    return (SPEED_STAGES if profile == "SPEED" else 0) + tree_latency(tree_pipe)
+
+
+def latency_bound(profile: str = "SPEED") -> int:
+    """The worst latency formal/top_latency.sby proves: a lone frame's, plus a whole run of the
+    frame ahead and the wait after it (WAIT_IDLE, and the handover clock)."""
+    return top_timing(profile).latency + FINALISER_RUN + WAIT_IDLE + 1

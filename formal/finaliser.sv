@@ -1,0 +1,75 @@
+// Formal check: predstereo_finaliser's run takes the same RUN clocks
+// whatever came before. A start taken while idle gives `done` exactly RUN
+// clocks later and in no other clock; `busy` is high exactly in the clocks
+// between; a start while busy changes nothing. The sums and N are free in
+// every clock, so the data cannot stretch or cut a run. `rst` is high in
+// the first clock and free after it: a reset drops the run under way.
+// formal/finaliser_contract.v is this, as a module the end-to-end proof
+// (formal/top_latency.sby) reads in place of the real finaliser.
+`default_nettype none
+
+module finaliser_check #(
+    parameter [63:0] SQUARER = "SERIAL"
+) (
+    input wire        clk,
+    input wire        rst_in,   // a reset in any clock (the datapath's block reset)
+    input wire        start,
+    input wire [23:0] pixels,
+    input wire [31:0] sum_l_red,
+    input wire [31:0] sum_l_green,
+    input wire [31:0] sum_l_blue,
+    input wire [23:0] dark_l,
+    input wire [31:0] sum_r_red,
+    input wire [31:0] sum_r_green,
+    input wire [31:0] sum_r_blue,
+    input wire [23:0] dark_r
+);
+
+  localparam integer RUN = `FINALISER_RUN;  // accepted start to done (model/predstereo/sim/timing.py FINALISER_RUN)
+
+  reg first = 1'b1;
+  always @(posedge clk) first <= 1'b0;
+  wire rst = first || rst_in;
+
+  wire        busy, done;
+  wire [19:0] brightness_l, dark_share_l, brightness_r, dark_share_r;
+
+  predstereo_finaliser #(
+      .PIXEL_WIDTH(24),
+      .SQUARER    (SQUARER),
+      .ROM_FILE   ("rtl/init/product8x8.mem")
+  ) dut (
+      .clk         (clk),
+      .rst         (rst),
+      .start       (start),
+      .pixels      (pixels),
+      .sum_l_red   (sum_l_red),
+      .sum_l_green (sum_l_green),
+      .sum_l_blue  (sum_l_blue),
+      .dark_l      (dark_l),
+      .sum_r_red   (sum_r_red),
+      .sum_r_green (sum_r_green),
+      .sum_r_blue  (sum_r_blue),
+      .dark_r      (dark_r),
+      .busy        (busy),
+      .done        (done),
+      .brightness_l(brightness_l),
+      .dark_share_l(dark_share_l),
+      .brightness_r(brightness_r),
+      .dark_share_r(dark_share_r)
+  );
+
+  // accepted[p]: a start was taken p + 1 clocks ago.
+  reg [RUN-1:0] accepted = {RUN{1'b0}};
+  always @(posedge clk) accepted <= rst ? {RUN{1'b0}} : {accepted[RUN-2:0], start && !busy};
+
+  always @* begin
+    if (!first) begin
+      assert (done == accepted[RUN-1]);
+      assert (busy == |accepted[RUN-2:0]);
+    end
+  end
+
+endmodule
+
+`default_nettype wire
