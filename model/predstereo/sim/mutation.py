@@ -52,15 +52,16 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_weight.v": ((DATAPATH,), ()),
     "predstereo_frame_acc.v": (("tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-verilator]",
                                 "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-1-verilator]",
-                                DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA), ()),
-    "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ()),
-    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ()),
+                                DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA), ("top_latency.area", "top_latency.speed")),
+    "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ("finaliser.serial",)),
+    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
     "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
     "predstereo_predictor.v": (("tb/predictor/test_predictor.py::test_predictor[PARALLEL-verilator]",
-                                "tb/predictor/test_predictor.py::test_predictor[WALK-verilator]", TOP, TOP_AREA), ()),
+                                "tb/predictor/test_predictor.py::test_predictor[WALK-verilator]", TOP, TOP_AREA),
+                               ("predictor.parallel", "predictor.walk")),
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
-    "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol",)),
+    "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol", "top_latency.area", "top_latency.speed")),
 }
 
 
@@ -311,6 +312,13 @@ MUTANTS: tuple[Mutant, ...] = (
         "slot_valid_l_q[bit_index] = {27'd0, count_l} > bit_index % PIXELS_PER_LINE;",
         "slot_valid_l_q[bit_index] = {27'd0, count_l} >= bit_index % PIXELS_PER_LINE;",
         "area profile: one slot too many in the left mask",
+    ),
+    Mutant(
+        "datapath_tready_early",
+        "predstereo_datapath.v",
+        "(pending_kept == 2'd1 && finaliser_free_next);",
+        "(pending_kept == 2'd1);",
+        "tready lets a third frame in while the finaliser is busy: it waits two runs (latency past the bound)",
     ),
     Mutant(
         "regs_conf_min_reset",
