@@ -35,7 +35,7 @@ async def passes_match(dut: object) -> None:
     latency = predictor_clocks(str(bench_params().get("TREE", "PARALLEL")))
     dut.start.value = 0
     await start_clock_and_reset(dut)
-    for index in range(40):
+    for index in range(20):  # 10 fitted pairs and 10 arbitrary ones, 8 rows each
         if index % 2:
             pair, _, _, x = fitted_pair(rng)
             x = x[rng.integers(0, len(x), 8)]

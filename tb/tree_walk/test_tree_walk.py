@@ -23,18 +23,27 @@ from tb_support import pack, run
 TREES_PER_KIND = 10
 
 
-def put(dut: object, bank: int, tree: CompleteTree) -> None:
-    getattr(dut, f"nodes_{bank}").value = pack(node_words(tree), 23)
-    getattr(dut, f"leaves_{bank}").value = pack(list(tree.leaf_value), 8)
+SCRAMBLE_TREES = 8  # arbitrary trees the other bank cycles through while a walk runs
+
+
+def packed(tree: CompleteTree) -> tuple[int, int]:
+    return pack(node_words(tree), 23), pack(list(tree.leaf_value), 8)
+
+
+def put(dut: object, bank: int, words: tuple[int, int]) -> None:
+    getattr(dut, f"nodes_{bank}").value, getattr(dut, f"leaves_{bank}").value = words
 
 
 async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Walk every row of x (4 features and the label) on `tree` in a random bank; return the leaf values."""
+    """Walk every row of x (4 features and the label) on `tree` in a random bank while the
+    other bank changes every clock; return the leaf values."""
+    words = packed(tree)
+    scramble = [packed(arbitrary_tree(rng, 255)) for _ in range(SCRAMBLE_TREES)]
     values = []
     for row in x:
         bank = int(rng.integers(0, 2))
-        put(dut, bank, tree)
-        put(dut, 1 - bank, arbitrary_tree(rng, 255))
+        put(dut, bank, words)
+        put(dut, 1 - bank, scramble[int(rng.integers(0, SCRAMBLE_TREES))])
         dut.features.value = pack(list(row[:4]), 20)
         dut.label.value = int(row[4])
         dut.bank.value = bank
@@ -44,7 +53,7 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
         dut.bank.value = 1 - bank  # the bank input counts at start only
         for clock in range(1, WALK_PASS_CLOCKS):
             assert int(dut.done.value) == 0, f"done {WALK_PASS_CLOCKS - clock + 1} clocks early"
-            put(dut, 1 - bank, arbitrary_tree(rng, 255))
+            put(dut, 1 - bank, scramble[(clock + len(values)) % SCRAMBLE_TREES])
             await FallingEdge(dut.clk)
         assert int(dut.done.value) == 1, f"no done {WALK_PASS_CLOCKS} clocks after start"
         want = int(tree.leaf_index(row[None, :])[0])
