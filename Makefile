@@ -109,7 +109,7 @@ sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
 	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
 
 test: $(STAMP) check-icarus
-	$(VENV_ENV) $(PY) -m pytest -m "not slow" -n $(TEST_JOBS) --dist worksteal $(PYTEST_ARGS)
+	$(VENV_ENV) $(PY) -m pytest -m "not slow" -n $(TEST_JOBS) --dist worksteal --durations=25 $(PYTEST_ARGS)
 
 test-all: $(STAMP) check-icarus
 	$(VENV_ENV) $(PY) -m pytest $(PYTEST_ARGS)

@@ -65,3 +65,15 @@ def test_coverage_of_one_bench(tmp_path: Path):
     tallies = summary.per_file["rtl/predstereo_regs.v"]
     assert tallies["line"].points > 0 and tallies["toggle"].points > 0
     assert tallies["line"].pct == 100.0, [h for h in summary.holes if h.kind == "line"]
+
+
+def test_every_listed_bench_and_proof_exists():
+    """A bench id or proof name that no longer exists would let every mutant of its file pass unchecked."""
+    from predstereo import formal
+
+    benches = sorted({b for listed, _ in mutation.CHECKS.values() for b in listed})
+    done = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", *benches],
+                          cwd=REPO_ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    names = {p.name for p in formal.PROOFS}
+    assert {p for _, proofs in mutation.CHECKS.values() for p in proofs} <= names

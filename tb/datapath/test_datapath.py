@@ -19,6 +19,9 @@ from predstereo.sim.stimulus import (
 from predstereo.stream import Stream, concat, pack_pair
 from tb_support import bench_parameters, run
 
+# Parameter variants whose Icarus run adds little to its Verilator run: in `make test-all` (-m slow).
+VERILATOR_FIRST = [pytest.param("icarus", marks=pytest.mark.slow), "verilator"]
+
 FULL_SIZE = (375, 1242)
 
 
@@ -143,13 +146,16 @@ REGULAR = ["random_small_frames", "extreme_frames", "protocol_errors", "tiny_fra
            "sustained_throughput"]
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("squarer", ["LUT", "MUL", "SERIAL"])
+@pytest.mark.parametrize(("sim", "squarer"), [
+    *[(sim, "SERIAL") for sim in SIMULATORS],
+    *[pytest.param("icarus", squarer, marks=pytest.mark.slow) for squarer in ("LUT", "MUL")],
+    *[("verilator", squarer) for squarer in ("LUT", "MUL")],
+])
 def test_datapath(sim: str, squarer: str) -> None:
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER=squarer), testcase=REGULAR)
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("sim", VERILATOR_FIRST)
 @pytest.mark.parametrize("tree_pipe", [0x00, 0x20, 0x3F])
 def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     """Other adder-tree pipeline settings change latency, never results."""
@@ -157,13 +163,13 @@ def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     run("predstereo_datapath", __file__, sim, params, testcase=["random_small_frames", "sustained_throughput"])
 
 
-@pytest.mark.parametrize("sim", [pytest.param("icarus", marks=pytest.mark.slow), "verilator"])
+@pytest.mark.parametrize("sim", VERILATOR_FIRST)
 def test_datapath_area_profile(sim: str) -> None:
     """The ASIC build: no beat or line registers, combinational line checks, accumulators that clear."""
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA"), testcase=REGULAR)
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("sim", VERILATOR_FIRST)
 def test_datapath_area_overflow(sim: str) -> None:
     """Overflow in the clearing accumulators, at 10 bits."""
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA", PIXEL_WIDTH=10),

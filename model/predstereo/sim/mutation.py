@@ -35,8 +35,8 @@ REPORT_DIR = REPO_ROOT / "reports"
 
 TOP = "tb/top/test_top.py::test_top[verilator]"
 TOP_OVERFLOW = "tb/top/test_top.py::test_top_overflow"  # slow: run only for a mutant the others miss
-DATAPATH = "tb/datapath/test_datapath.py::test_datapath[SERIAL-verilator]"
-DATAPATH_LUT = "tb/datapath/test_datapath.py::test_datapath[LUT-verilator]"
+DATAPATH = "tb/datapath/test_datapath.py::test_datapath[verilator-SERIAL]"
+DATAPATH_LUT = "tb/datapath/test_datapath.py::test_datapath[verilator-LUT]"
 TOP_AREA = "tb/top/test_top.py::test_top_area_profile[verilator]"
 DATAPATH_AREA = "tb/datapath/test_datapath.py::test_datapath_area_profile[verilator]"
 OVERFLOW_AREA = "tb/datapath/test_datapath.py::test_datapath_area_overflow[verilator]"
