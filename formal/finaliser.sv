@@ -3,7 +3,9 @@
 // clocks later and in no other clock; `busy` is high exactly in the clocks
 // between; a start while busy changes nothing. The sums and N are free in
 // every clock, so the data cannot stretch or cut a run. `rst` is high in
-// the first clock and free after it: a reset drops the run under way.
+// the first clock only: a reset later (the datapath's block reset) gives
+// the same state, since every register that steers a run is reset and the
+// others start free here (docs/VERIFICATION.md).
 // formal/finaliser_contract.v is this, as a module the end-to-end proof
 // (formal/top_latency.sby) reads in place of the real finaliser.
 `default_nettype none
@@ -12,7 +14,6 @@ module finaliser_check #(
     parameter [63:0] SQUARER = "SERIAL"
 ) (
     input wire        clk,
-    input wire        rst_in,   // a reset in any clock (the datapath's block reset)
     input wire        start,
     input wire [23:0] pixels,
     input wire [31:0] sum_l_red,
@@ -29,7 +30,7 @@ module finaliser_check #(
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;
-  wire rst = first || rst_in;
+  wire rst = first;
 
   wire        busy, done;
   wire [19:0] brightness_l, dark_share_l, brightness_r, dark_share_r;

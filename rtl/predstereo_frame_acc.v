@@ -114,7 +114,7 @@ module predstereo_frame_acc #(
   genvar f;
   generate
     if (CLEARING == 0) begin : g_staged
-      reg taken_valid_q, taken_last_q, taken_proto_q, taken_overflow_q;
+      reg taken_valid_q, taken_last_q, taken_proto_q, taken_has_pixels_q;
       // A line is skipped (adds nothing) unless it has pixels and stays in
       // range. Kept in copies (`keep`: synthesis would merge them back into
       // one flop driving all 264 addend bits); reset skips.
@@ -128,13 +128,8 @@ module predstereo_frame_acc #(
         if (rst || !line_has_pixels || raw_overflow_q) skip_q <= {SKIP_COPIES{1'b1}};
         else                                           skip_q <= {SKIP_COPIES{past_top}};
       end
-      // A line with pixels past the range flags the frame; lines after the
-      // first such one need not, the frame's flag being the OR of its lines'.
       always @(posedge clk) begin
-        if (!line_has_pixels) taken_overflow_q <= 1'b0;
-        else                  taken_overflow_q <= past_top;
-      end
-      always @(posedge clk) begin
+        taken_has_pixels_q <= line_has_pixels;
         taken_last_q  <= line_last;
         taken_proto_q <= line_proto_error;
         line_word_q   <= line_in;
@@ -149,10 +144,15 @@ module predstereo_frame_acc #(
         if (rst) gate_valid_q <= 1'b0;
         else     gate_valid_q <= taken_valid_q;
       end
+      // A line with pixels that is skipped is past the range, or follows
+      // one in its frame that was (the sticky raw_overflow_q): either way
+      // its frame overflowed, and the frame's flag is the OR of its lines'.
+      // Formed here from registers, so the count chain's top bit feeds the
+      // skip copies alone.
       always @(posedge clk) begin
         gate_last_q     <= taken_last_q;
         gate_proto_q    <= taken_proto_q;
-        gate_overflow_q <= taken_overflow_q;
+        gate_overflow_q <= taken_has_pixels_q && skip_q[0];
       end
 
       // -------------------------------------------------------- sum stage
