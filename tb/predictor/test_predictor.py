@@ -42,8 +42,10 @@ async def passes_match(dut: object) -> None:
         else:
             pair = TreePair(arbitrary_tree(rng, 1), arbitrary_tree(rng, 100))
             x = rng.integers(0, 1 << 20, (8, 4))
-        for row in x:
+        for number, row in enumerate(x):
             conf_min = int(rng.integers(0, 101))
+            if number % 3 == 0:  # the edge: confidence exactly CONF_MIN (low_conf is confidence < CONF_MIN)
+                conf_min = int(predict(pair, row, 0).confidence[0])
             load(dut, pair, conf_min)
             want = predict(pair, row, conf_min)
             dut.features.value = pack(list(row), 20)
