@@ -57,7 +57,7 @@ EXPLAINED: tuple[tuple[str, str, str], ...] = (
      "tree's top bits when its operands cannot all be at their maximum (the popcount tree of 1-bit operands)"),
     ("toggle", r"unused_reserved|status_r$|status_l$",
      "reserved status bits of the line format (SPEC 2), which the decoder ignores; the benches drive few of their values"),
-    ("toggle", r"snap_|sum_|pixels|dark_l|dark_r|_dark$|dark_count|dividend_q|pairs_q|addend_q|line_in|line_word_q|raw_|"
+    ("toggle", r"snap_|sum_|pixels|dark_l|dark_r|_dark$|dark_count|dividend_q|pairs_q|addend|line_in|line_word_q|raw_|"
                r"nonzero_q|frame_count_q|node_q|node_out|\.node$|sums|below|operand_q|partial_q",
      "top bits of frame-wide sums, pixel counts, FRAME_COUNT or a datapath operand: they need frames (or frame counts) "
      "larger than the fast regression runs; the 10-bit overflow bench and `make test-all`'s full-size sweep reach the "
