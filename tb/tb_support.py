@@ -7,9 +7,14 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import pytest
 from predstereo.paths import PRODUCT_MEM
 from predstereo.sim.bench import PARAMS_ENV
 from predstereo.sim.runner import run_bench
+
+# Both simulators, the Icarus run only in `make test-all` (-m slow): for variants whose
+# Icarus run adds little to the Verilator one.
+ICARUS_SLOW = [pytest.param("icarus", marks=pytest.mark.slow), "verilator"]
 
 # Knobs that steer the Python side of a bench only, never the RTL.
 BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP"}

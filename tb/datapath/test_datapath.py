@@ -17,10 +17,7 @@ from predstereo.sim.stimulus import (
     with_protocol_error,
 )
 from predstereo.stream import Stream, concat, pack_pair
-from tb_support import bench_parameters, run
-
-# Parameter variants whose Icarus run adds little to its Verilator run: in `make test-all` (-m slow).
-VERILATOR_FIRST = [pytest.param("icarus", marks=pytest.mark.slow), "verilator"]
+from tb_support import ICARUS_SLOW, bench_parameters, run
 
 FULL_SIZE = (375, 1242)
 
@@ -155,7 +152,7 @@ def test_datapath(sim: str, squarer: str) -> None:
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER=squarer), testcase=REGULAR)
 
 
-@pytest.mark.parametrize("sim", VERILATOR_FIRST)
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
 @pytest.mark.parametrize("tree_pipe", [0x00, 0x20, 0x3F])
 def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     """Other adder-tree pipeline settings change latency, never results."""
@@ -163,13 +160,13 @@ def test_datapath_pipelines(sim: str, tree_pipe: int) -> None:
     run("predstereo_datapath", __file__, sim, params, testcase=["random_small_frames", "sustained_throughput"])
 
 
-@pytest.mark.parametrize("sim", VERILATOR_FIRST)
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
 def test_datapath_area_profile(sim: str) -> None:
     """The ASIC build: no beat or line registers, combinational line checks, accumulators that clear."""
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA"), testcase=REGULAR)
 
 
-@pytest.mark.parametrize("sim", VERILATOR_FIRST)
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
 def test_datapath_area_overflow(sim: str) -> None:
     """Overflow in the clearing accumulators, at 10 bits."""
     run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE="AREA", PIXEL_WIDTH=10),

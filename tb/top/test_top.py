@@ -21,7 +21,7 @@ from predstereo.stream import Stream, pack_pair
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
-from tb_support import run
+from tb_support import ICARUS_SLOW, run
 from top_env import FrameItem, RegItem, TopEnv, bench_timing
 
 KINDS = ("random", "mixed", "dark", "black", "white")
@@ -399,7 +399,7 @@ def test_top(sim: str) -> None:
     run("predstereo_top", __file__, sim, top_parameters("LUT"))
 
 
-@pytest.mark.parametrize("sim", [pytest.param("icarus", marks=pytest.mark.slow), "verilator"])
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
 def test_top_area_profile(sim: str) -> None:
     """The whole regression on the ASIC build: walk tree, no beat or line registers, clearing accumulators."""
     run("predstereo_top", __file__, sim, top_parameters("SERIAL", "AREA"))
