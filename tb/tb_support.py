@@ -17,7 +17,7 @@ from predstereo.sim.runner import run_bench
 ICARUS_SLOW = [pytest.param("icarus", marks=pytest.mark.slow), "verilator"]
 
 # Knobs that steer the Python side of a bench only, never the RTL.
-BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP"}
+BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP", "FRONT", "SRAM_SEED"}
 
 
 def pack(values: Sequence[int], width: int) -> int:

@@ -1,9 +1,12 @@
-"""Register map of SPEC section 5: the one source of the addresses.
+"""Register map of SPEC sections 5 and 7: the one source of the addresses.
 
-REGISTERS lists them in SPEC order. The benches, the CLI and the docs read the
+REGISTERS lists section 5's in SPEC order; SRAM_REGISTERS lists what
+predstereo_sram_top adds (section 7's table, in its order: three new registers,
+then the new bits of CTRL and STATUS). The benches, the CLI and the docs read the
 constants below; rtl/predstereo_regs.v's address decode and docs/REGISTERS.md's
 table are generated from REGISTERS (`python -m predstereo.regmap_gen`), and a
-test fails when either differs from what it would generate.
+test fails when either differs from what it would generate; likewise
+rtl/predstereo_sram_regs.v and the second docs table from SRAM_REGISTERS.
 """
 
 from __future__ import annotations
@@ -36,7 +39,15 @@ REGISTERS: Final = (
     Register("CONF_NODE", 0x200, "RW", "", 31),
     Register("CONF_LEAF", 0x280, "RW", "", 32),
 )
-_ADDRESS = {r.name: r.address for r in REGISTERS}
+# predstereo_sram_top's additions (SPEC section 7).
+SRAM_REGISTERS: Final = (
+    Register("SRAM_LEFT_BASE", 0x030, "RW", "left_base: the frame's first left line (bits ADDR_WIDTH−1:0)"),
+    Register("SRAM_RIGHT_BASE", 0x034, "RW", "right_base: the frame's first right line"),
+    Register("SRAM_LINES", 0x038, "RW", "lines: the frame's length in lines"),
+    Register("CTRL", 0x008, "RW", "bit3 start (self-clearing), as well as a `frame_start` input pin"),
+    Register("STATUS", 0x00C, "RO / W1C", "bit4 reader busy (RO), bit5 start ignored while busy (W1C)"),
+)
+_ADDRESS = {r.name: r.address for r in REGISTERS + SRAM_REGISTERS}
 
 ID: Final = _ADDRESS["ID"]
 VERSION: Final = _ADDRESS["VERSION"]
@@ -51,6 +62,9 @@ SEL_NODE: Final = _ADDRESS["SEL_NODE"]
 SEL_LEAF: Final = _ADDRESS["SEL_LEAF"]
 CONF_NODE: Final = _ADDRESS["CONF_NODE"]
 CONF_LEAF: Final = _ADDRESS["CONF_LEAF"]
+SRAM_LEFT_BASE: Final = _ADDRESS["SRAM_LEFT_BASE"]
+SRAM_RIGHT_BASE: Final = _ADDRESS["SRAM_RIGHT_BASE"]
+SRAM_LINES: Final = _ADDRESS["SRAM_LINES"]
 
 ID_VALUE: Final = 0x50535452  # "PSTR"
 VERSION_VALUE: Final = 0x00010000  # 0.1.0 as {major[31:24], minor[23:16], patch[15:0]}
@@ -58,11 +72,14 @@ VERSION_VALUE: Final = 0x00010000  # 0.1.0 as {major[31:24], minor[23:16], patch
 CTRL_ENABLE: Final = 1 << 0
 CTRL_IRQ_ENABLE: Final = 1 << 1
 CTRL_SOFT_RESET: Final = 1 << 2
+CTRL_START: Final = 1 << 3  # predstereo_sram_top only
 
 STATUS_READY: Final = 1 << 0
 STATUS_BUSY: Final = 1 << 1
 STATUS_PROTO: Final = 1 << 2
 STATUS_OVERFLOW: Final = 1 << 3
+STATUS_READER_BUSY: Final = 1 << 4  # predstereo_sram_top only
+STATUS_START_IGNORED: Final = 1 << 5  # predstereo_sram_top only
 
 
 def feature(index: int) -> int:
@@ -78,5 +95,10 @@ def decode_result(word: int) -> dict[str, int | bool]:
     }
 
 
-def mapped_addresses() -> list[int]:
-    return [r.address + 4 * i for r in REGISTERS for i in range(r.count)]
+def mapped_addresses(sram: bool = False) -> list[int]:
+    """Every mapped word address of predstereo_top, or of predstereo_sram_top with `sram`."""
+    extra = [r.address for r in SRAM_REGISTERS if r.address not in _SECTION5] if sram else []
+    return sorted([r.address + 4 * i for r in REGISTERS for i in range(r.count)] + extra)
+
+
+_SECTION5 = {r.address for r in REGISTERS}

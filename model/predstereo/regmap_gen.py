@@ -14,21 +14,24 @@ from pathlib import Path
 
 from .errors import InputError
 from .paths import REPO_ROOT
-from .regmap import REGISTERS
+from .regmap import REGISTERS, SRAM_REGISTERS, Register
 
 RTL_FILE = REPO_ROOT / "rtl" / "predstereo_regs.v"
+SRAM_RTL_FILE = REPO_ROOT / "rtl" / "predstereo_sram_regs.v"
 DOC_FILE = REPO_ROOT / "docs" / "REGISTERS.md"
 RTL_MARKERS = ("  // BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit",
                "  // END regmap")
 DOC_MARKERS = ("<!-- BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
                "<!-- END regmap -->")
+SRAM_DOC_MARKERS = ("<!-- BEGIN regmap sram: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
+                    "<!-- END regmap sram -->")
 WORD_BITS = 10  # paddr[11:2]
 
 
-def rtl_block() -> str:
+def rtl_block(registers: tuple[Register, ...] = REGISTERS) -> str:
     """Word-index localparams: WORD_<NAME> for a register, WORD_<NAME>_FIRST/_LAST for an array."""
     lines = []
-    for reg in REGISTERS:
+    for reg in registers:
         first = reg.address // 4
         if reg.count == 1:
             lines.append(f"  localparam [{WORD_BITS - 1}:0] WORD_{reg.name:<16} = {WORD_BITS}'d{first};  "
@@ -41,9 +44,9 @@ def rtl_block() -> str:
     return "\n".join(lines)
 
 
-def doc_block() -> str:
+def doc_block(registers: tuple[Register, ...] = REGISTERS) -> str:
     rows = ["| address | name | access | content |", "|---|---|---|---|"]
-    for reg in REGISTERS:
+    for reg in registers:
         if reg.count == 1:
             address, name = f"0x{reg.address:03X}", reg.name
         elif reg.name == "FEATURE":
@@ -64,7 +67,9 @@ def splice(text: str, markers: tuple[str, str], block: str, path: Path) -> str:
     return f"{head}{begin}\n{block}\n{end}{tail}"
 
 
-TARGETS = ((RTL_FILE, RTL_MARKERS, rtl_block), (DOC_FILE, DOC_MARKERS, doc_block))
+TARGETS = ((RTL_FILE, RTL_MARKERS, rtl_block), (DOC_FILE, DOC_MARKERS, doc_block),
+           (SRAM_RTL_FILE, RTL_MARKERS, lambda: rtl_block(SRAM_REGISTERS)),
+           (DOC_FILE, SRAM_DOC_MARKERS, lambda: doc_block(SRAM_REGISTERS)))
 
 
 def stale() -> list[Path]:
@@ -79,8 +84,12 @@ def main(argv: list[str]) -> int:
         for path in out_of_date:
             print(f"{path}: the register map block is out of date (python -m predstereo.regmap_gen)", file=sys.stderr)
         return 1 if out_of_date else 0
-    for path, markers, make in TARGETS:
-        path.write_text(splice(path.read_text(), markers, make(), path))
+    try:
+        for path, markers, make in TARGETS:
+            path.write_text(splice(path.read_text(), markers, make(), path))
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -9,7 +9,7 @@ import re
 import pytest
 from predstereo import regmap
 from predstereo.paths import REPO_ROOT
-from predstereo.regmap_gen import DOC_FILE, RTL_FILE, stale
+from predstereo.regmap_gen import DOC_FILE, RTL_FILE, SRAM_RTL_FILE, stale
 
 SPEC = REPO_ROOT.parent / "shared" / "SPEC.md"
 
@@ -18,10 +18,12 @@ def test_generated_blocks_are_current() -> None:
     assert stale() == [], "run python -m predstereo.regmap_gen"
 
 
-def test_rtl_decodes_every_word_of_the_map() -> None:
+@pytest.mark.parametrize(("rtl", "registers"), [(RTL_FILE, regmap.REGISTERS), (SRAM_RTL_FILE, regmap.SRAM_REGISTERS)],
+                         ids=["regs", "sram_regs"])
+def test_rtl_decodes_every_word_of_the_map(rtl: object, registers: tuple) -> None:
     """The RTL's constants equal the map's word addresses (a hand edit inside the block fails here too)."""
-    words = dict(re.findall(r"localparam \[9:0\] (WORD_\w+)\s*=\s*10'd(\d+);", RTL_FILE.read_text()))
-    for reg in regmap.REGISTERS:
+    words = dict(re.findall(r"localparam \[9:0\] (WORD_\w+)\s*=\s*10'd(\d+);", rtl.read_text()))
+    for reg in registers:
         if reg.count == 1:
             assert int(words[f"WORD_{reg.name}"]) == reg.address // 4
         else:
@@ -45,7 +47,25 @@ def test_spec_table_matches_the_map() -> None:
     assert spec == ours, f"SPEC {spec} != regmap {ours}"
 
 
+@pytest.mark.skipif(not SPEC.is_file(), reason="SPEC.md lies beside the repository only in the developers' workspace")
+def test_spec_sram_table_matches_the_map() -> None:
+    """Section 7's table of what predstereo_sram_top adds, names and bits."""
+    section = SPEC.read_text().split("## 7.", 1)[1].split("\n## ", 1)[0].split("`predstereo_sram_top` adds", 1)[1]
+    rows = re.findall(r"^\| (0x[0-9A-Fa-f]{3}) \| (\w+) \| [^|]+ \| ([^|]+) \|", section, flags=re.M)
+    assert [(int(a, 16), n) for a, n, _ in rows] == [(r.address, r.name) for r in regmap.SRAM_REGISTERS]
+    bits = {n: re.findall(r"bit(\d)", content) for _, n, content in rows}
+    assert bits["CTRL"] == [str(regmap.CTRL_START.bit_length() - 1)]
+    assert bits["STATUS"] == [str(regmap.STATUS_READER_BUSY.bit_length() - 1), str(regmap.STATUS_START_IGNORED.bit_length() - 1)]
+
+
+def test_sram_addresses_are_free_in_section_5() -> None:
+    """predstereo_sram_top's new words are unmapped in predstereo_top (the wrapper relies on it)."""
+    plain = set(regmap.mapped_addresses())
+    new = set(regmap.mapped_addresses(sram=True)) - plain
+    assert new == {regmap.SRAM_LEFT_BASE, regmap.SRAM_RIGHT_BASE, regmap.SRAM_LINES}
+
+
 def test_docs_table_lists_every_register() -> None:
     text = DOC_FILE.read_text()
-    for reg in regmap.REGISTERS:
+    for reg in regmap.REGISTERS + regmap.SRAM_REGISTERS:
         assert f"0x{reg.address:03X}" in text, reg.name

@@ -18,11 +18,14 @@ BAD = [
     ("predstereo_top", "TREE", '"MUX"', "TREE_must_be_WALK_or_PARALLEL"),
     ("predstereo_datapath", "PIXEL_WIDTH", "40", "PIXEL_WIDTH_must_be_6_to_32"),
     ("predstereo_top", "TREE_PIPE", "0", "TREE_PIPE_must_register_a_level_in_AREA"),
+    ("predstereo_sram_top", "READ_LATENCY", "3", "READ_LATENCY_must_be_1_or_2"),
+    ("predstereo_sram_top", "ADDR_WIDTH", "33", "ADDR_WIDTH_must_be_1_to_32"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),
     ("predstereo_top", {"PROFILE": '"SPEED"', "TREE": '"WALK"'}),
     ("predstereo_top", {"PROFILE": '"AREA"', "TREE": '"PARALLEL"', "SQUARER": '"MUL"'}),
+    ("predstereo_sram_top", {"READ_LATENCY": "2", "ADDR_WIDTH": "32"}),
 ]
 
 
@@ -55,7 +58,7 @@ def test_bad_parameter_stops_icarus_and_verilator(tmp_path: Path, top: str, name
         assert rule in done.stdout + done.stderr, (done.stdout + done.stderr)[-2000:]
 
 
-@pytest.mark.parametrize(("top", "params"), GOOD, ids=["area", "speed-walk", "area-parallel-mul"])
+@pytest.mark.parametrize(("top", "params"), GOOD, ids=["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide"])
 def test_legal_settings_elaborate(tmp_path: Path, top: str, params: dict[str, str]) -> None:
     for done in (iverilog(top, params, tmp_path / "sim"), verilator(top, params)):
         assert done.returncode == 0, (done.stdout + done.stderr)[-2000:]

@@ -16,13 +16,13 @@ from predstereo.sim.bench import append_summary, bench_params, cycle
 from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
-from predstereo.sim.top_build import top_parameters
+from predstereo.sim.top_build import sram_top_parameters, top_parameters
 from predstereo.stream import Stream, pack_pair
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 from tb_support import ICARUS_SLOW, run
-from top_env import FrameItem, RegItem, TopEnv, bench_timing
+from top_env import FrameItem, RegItem, TopEnv, bench_timing, sram_front, stream_tready
 
 KINDS = ("random", "mixed", "dark", "black", "white")
 # Simulated time a test may take: about 10x the longest (RandomTrafficTest, ~0.2 ms), so a hang
@@ -218,15 +218,30 @@ class SoftResetTest(TopTest):
 
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
 class ThroughputTest(TopTest):
-    """Frames longer than the finaliser's run (262+ beats) with a source that never idles: one beat every clock, across frames."""
+    """Frames longer than the finaliser's run (262+ beats) with a source that never idles: one beat every clock, across frames.
+    Through the SRAM front end: one beat every clock inside a frame; between frames, the driver's three APB
+    writes (2 clocks each), its start in the clock after them, and READ_LATENCY + 1 clocks from the start to
+    the first beat (so a start in the first free clock gives the reader's own READ_LATENCY + 2, which
+    tb/sram_reader checks)."""
+
+    SRAM_SETUP_CLOCKS = 3 * 2
 
     async def scenario(self) -> None:
         rng, _ = bench_rng(74)
         streams = [pack_pair(*(random_image(rng, 50, 110 + 7 * i, "mixed") for _ in range(2))) for i in range(4)]
         await FrameSeq("frames", streams).start(self.env.frame_seqr)
-        handshakes = np.array(self.env.axis_driver.source.handshakes)
-        assert self.env.axis_driver.source.stall_cycles == 0
-        assert np.all(np.diff(handshakes) == 1), "the source never idles, so every clock must take a beat"
+        source = self.env.axis_driver.source
+        handshakes = np.array(source.handshakes)
+        assert source.stall_cycles == 0
+        if not sram_front():
+            assert np.all(np.diff(handshakes) == 1), "the source never idles, so every clock must take a beat"
+            return
+        ends = np.cumsum([len(s) for s in streams])
+        for first, end in zip([0, *ends[:-1]], ends, strict=True):
+            assert np.all(np.diff(handshakes[first:end]) == 1), "the reader must hand over a beat every clock inside a frame"
+        gaps = [int(handshakes[end] - handshakes[end - 1]) for end in ends[:-1]]
+        expected = self.SRAM_SETUP_CLOCKS + int(bench_params()["READ_LATENCY"]) + 1
+        assert gaps == [expected] * len(gaps), f"clocks from a frame's last beat to the next one's first: {gaps}, expected {expected}"
 
 
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
@@ -351,7 +366,7 @@ class ControlTest(TopTest):
         held = cocotb.start_soon(FrameSeq("held", [random_frame(rng, 300)]).start(self.env.frame_seqr))
         for _ in range(self.HELD_CLOCKS):
             await FallingEdge(top.clk)
-            assert int(top.s_axis_tready.value) == 0, "tready must stay low while CTRL.enable is 0"
+            assert int(stream_tready().value) == 0, "tready must stay low while CTRL.enable is 0"
         await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE)])
         await held
         await self.env.quiet()
@@ -365,13 +380,85 @@ class ControlTest(TopTest):
         assert all(r.rdata & regmap.STATUS_BUSY for r in reads), f"STATUS mid-frame: {[hex(r.rdata) for r in reads]}"
         await gappy
         await self.env.quiet()
-        for address in (0x030, 0x0FC, 0x300, 0xFFC, 0x101):
+        # 0x030-0x038 are unmapped in predstereo_top alone; predstereo_sram_top maps them (SramControlTest).
+        for address in (*(() if sram_front() else (0x030, 0x038)), 0x03C, 0x0FC, 0x300, 0xFFC, 0x101):
             item = (await self.registers([(address, None)]))[0]
             assert item.error and item.rdata == 0, f"{address:#05x}: pslverr {item.error}, rdata {item.rdata:#x}"
 
     def check_phase(self) -> None:
         super().check_phase()
         assert len(self.env.scoreboard.outcome.matched) == 3
+
+
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms", skip=not sram_front())
+class SramControlTest(TopTest):
+    """What predstereo_sram_top adds (SPEC 7): the SRAM registers (ADDR_WIDTH bits, no pslverr, 0x03C still
+    unmapped), frames started by CTRL bit 3 instead of the pin, starts while busy (pin and CTRL) ignored and
+    flagged in STATUS bit 5 while bit 4 shows the reader busy, SRAM_LINES = 0 reading nothing, and a soft
+    reset clearing bit 5 but keeping the SRAM registers."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(80)
+        top, driver = cocotb.top, self.env.axis_driver
+        width_mask = (1 << int(bench_params()["ADDR_WIDTH"])) - 1
+        for address in (regmap.SRAM_LEFT_BASE, regmap.SRAM_RIGHT_BASE, regmap.SRAM_LINES):
+            write, read = await self.registers([(address, 0xFFFF_FFFF), (address, None)])
+            assert not write.error and not read.error and read.rdata == width_mask, f"{address:#05x}: {read.rdata:#x}"
+        assert (await self.registers([(0x03C, None)]))[0].error, "0x03C must stay unmapped"
+        driver.source.ctrl_for_start = regmap.CTRL_ENABLE
+        await FrameSeq("by_ctrl", [random_frame(rng, 600) for _ in range(2)]).start(self.env.frame_seqr)
+        driver.source.ctrl_for_start = None
+        # Starts while a long frame is read.
+        long_frame = pack_pair(*(random_image(rng, 100, 150, "mixed") for _ in range(2)))  # 715 lines
+        taken = len(driver.source.handshakes)
+        long = cocotb.start_soon(FrameSeq("long", [long_frame]).start(self.env.frame_seqr))
+        await self.until_beat(taken)
+        status = await self.read(regmap.STATUS)
+        assert status & regmap.STATUS_READER_BUSY and not status & regmap.STATUS_START_IGNORED, f"STATUS {status:#x}"
+        top.frame_start.value = 1
+        await FallingEdge(top.clk)
+        top.frame_start.value = 0
+        status = await self.read(regmap.STATUS)
+        assert status & regmap.STATUS_START_IGNORED, f"a start by the pin while busy: STATUS {status:#x}"
+        await self.registers([(regmap.STATUS, regmap.STATUS_START_IGNORED)])
+        assert not await self.read(regmap.STATUS) & regmap.STATUS_START_IGNORED, "W1C of STATUS bit 5"
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_START)])
+        assert await self.read(regmap.STATUS) & regmap.STATUS_START_IGNORED, "a start by CTRL while busy"
+        await long
+        await self.env.quiet()
+        status = await self.read(regmap.STATUS)
+        assert not status & regmap.STATUS_READER_BUSY and status & regmap.STATUS_START_IGNORED, f"STATUS {status:#x}"
+        # SRAM_LINES = 0: a start reads nothing.
+        await self.registers([(regmap.STATUS, regmap.STATUS_START_IGNORED), (regmap.SRAM_LINES, 0)])
+        before = len(driver.source.handshakes)
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_START)])
+        for _ in range(20):
+            await FallingEdge(top.clk)
+            assert not int(top.frame_busy.value) and not int(top.sram_l_en.value), "SRAM_LINES = 0 must read nothing"
+        assert len(driver.source.handshakes) == before and not await self.read(regmap.STATUS) & regmap.STATUS_START_IGNORED
+        # A soft reset clears STATUS bit 5 and keeps the SRAM registers.
+        await self.registers([(regmap.SRAM_LEFT_BASE, 0x123), (regmap.SRAM_LINES, 5)])
+        one = pack_pair(*(random_image(rng, 40, 60, "random") for _ in range(2)))  # 115 lines
+        taken = len(driver.source.handshakes)
+        cocotb.start_soon(FrameSeq("one", [one]).start(self.env.frame_seqr))
+        await self.until_beat(taken)
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_START)])
+        await self.env.quiet()
+        left, lines = await self.read(regmap.SRAM_LEFT_BASE), await self.read(regmap.SRAM_LINES)
+        assert await self.read(regmap.STATUS) & regmap.STATUS_START_IGNORED
+        await self.registers([(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)])
+        assert not await self.read(regmap.STATUS) & regmap.STATUS_START_IGNORED, "a soft reset clears STATUS bit 5"
+        assert (await self.read(regmap.SRAM_LEFT_BASE), await self.read(regmap.SRAM_LINES)) == (left, lines), \
+            "a soft reset keeps the SRAM registers"
+
+    async def until_beat(self, taken: int) -> None:
+        """Until the reader hands over a beat past the first `taken` (the new frame is being read)."""
+        while len(self.env.axis_driver.source.handshakes) <= taken:
+            await FallingEdge(cocotb.top.clk)
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        assert len(self.env.scoreboard.outcome.matched) == 4
 
 
 @pyuvm.test(timeout_time=20, timeout_unit="ms", skip=not bench_params().get("SLOW_TOP"))
@@ -408,6 +495,22 @@ def test_top_area_profile(sim: str) -> None:
 def test_top_speed_profile_serial() -> None:
     """The default build (SPEED, SQUARER SERIAL), as make sim and make fpga build it."""
     run("predstereo_top", __file__, "verilator", top_parameters("SERIAL", "SPEED"))
+
+
+# predstereo_sram_top: (simulator, READ_LATENCY, profile). ADDR_WIDTH 12 (4,096 lines) holds the
+# longest frame of the regression twice and lets a frame cross the address wrap.
+SRAM_BUILDS = [
+    ("verilator", 1, "SPEED"),
+    ("verilator", 2, "AREA"),
+    pytest.param("icarus", 2, "SPEED", marks=pytest.mark.slow),
+]
+
+
+@pytest.mark.parametrize(("sim", "latency", "profile"), SRAM_BUILDS)
+def test_top_sram(sim: str, latency: int, profile: str) -> None:
+    """The whole regression through the SRAM front end: each frame written into a dual-port SRAM model,
+    read by the block, gives the golden model's result (protocol-error lines too, passed on unchanged)."""
+    run("predstereo_sram_top", __file__, sim, {**sram_top_parameters("SERIAL", profile, latency, addr_width=12), "FRONT": "SRAM"})
 
 
 @pytest.mark.slow

@@ -8,6 +8,11 @@ the golden model: the tree that decides a frame is the one in the
 registers at the clocks the two predictor passes run, so register writes
 may land anywhere, even mid-frame. A coverage subscriber counts leaves
 reached, labels, error kinds and frame sizes.
+
+With the bench parameter FRONT = "SRAM" the same environment runs on
+predstereo_sram_top: the frame driver writes each frame into a dual-port SRAM
+model and starts the reader (predstereo.sim.sram_front), and the handshakes it
+records are those between the reader and predstereo_top.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from predstereo.sim.apb import ApbMaster
 from predstereo.sim.axis import StreamSource, never_idle, random_idle
 from predstereo.sim.bench import bench_params, start_clock_and_reset
 from predstereo.sim.datapath import LATENCY_LIMIT
+from predstereo.sim.sram_front import SramFront
 from predstereo.sim.stimulus import PROTOCOL_ERRORS
 from predstereo.sim.timing import TopTiming, top_timing
 from predstereo.sim.top import Result, ResultMonitor
@@ -39,6 +45,7 @@ from pyuvm import (
     uvm_component,
     uvm_driver,
     uvm_env,
+    uvm_sequence,
     uvm_sequence_item,
     uvm_sequencer,
     uvm_subscriber,
@@ -52,6 +59,16 @@ def bench_timing() -> TopTiming:
     profile = str(params.get("PROFILE", "SPEED"))
     tree_pipe = params.get("TREE_PIPE")
     return top_timing(profile, params.get("TREE"), None if tree_pipe is None else int(tree_pipe))
+
+
+def sram_front() -> bool:
+    """The bench runs on predstereo_sram_top (frames through the SRAM reader)."""
+    return bench_params().get("FRONT") == "SRAM"
+
+
+def stream_tready() -> object:
+    """predstereo_top's s_axis_tready, at the top level or behind the SRAM reader."""
+    return cocotb.top.beat_tready if sram_front() else cocotb.top.s_axis_tready
 
 
 def sampled_tree(registers_at: Callable[[int], RegisterModel], result_cycle: int, lags: tuple[int, ...],
@@ -93,6 +110,7 @@ class SentFrame:
     item: FrameItem
     handshakes: list[int]
     stalls: int = 0  # clocks a beat waited with tready low
+    gaps: bool = False  # the source idled between beats (a stream source only; the SRAM reader never does)
 
     @property
     def first(self) -> int:
@@ -111,21 +129,48 @@ class Access:
 
 
 class AxisDriver(uvm_driver):
+    """Frames into predstereo_top: as a stream, or (FRONT = "SRAM") through the SRAM and its reader."""
+
     def build_phase(self) -> None:
         self.ap = uvm_analysis_port("ap", self)
-        self.source = StreamSource(cocotb.top)
+        self.sram = sram_front()
+        self.source: StreamSource | SramFront | None = None if self.sram else StreamSource(cocotb.top)
         self.frames_sent = 0
+
+    async def program(self, writes: list[tuple[int, int]]) -> None:
+        """The SRAM registers, through the APB sequencer like every other access (so the log sees them)."""
+        await RegWrites("sram_setup", writes).start(self.parent.apb_seqr)
 
     async def run_phase(self) -> None:
         await self.parent.reset_done.wait()
+        if self.sram:
+            params = bench_params()
+            self.source = SramFront(cocotb.top, int(params["READ_LATENCY"]), int(params["ADDR_WIDTH"]), self.program,
+                                    np.random.default_rng(int(params.get("SRAM_SEED", 5))))
         while True:
             item = await self.seq_item_port.get_next_item()
             start, stalls = len(self.source.handshakes), self.source.stall_cycles
             rng = np.random.default_rng(item.seed)
-            await self.source.send(item.stream, random_idle(rng, item.idle) if item.idle else never_idle())
-            self.ap.write(SentFrame(item, self.source.handshakes[start:], self.source.stall_cycles - stalls))
+            if isinstance(self.source, SramFront):
+                await self.source.send(item.stream)
+            else:
+                await self.source.send(item.stream, random_idle(rng, item.idle) if item.idle else never_idle())
+            self.ap.write(SentFrame(item, self.source.handshakes[start:], self.source.stall_cycles - stalls,
+                                    gaps=bool(item.idle) and not self.sram))
             self.frames_sent += 1
             self.seq_item_port.item_done()
+
+
+class RegWrites(uvm_sequence):
+    def __init__(self, name: str, writes: list[tuple[int, int]]) -> None:
+        super().__init__(name)
+        self.writes = writes
+
+    async def body(self) -> None:
+        for address, data in self.writes:
+            item = RegItem("reg", address, data)
+            await self.start_item(item)
+            await self.finish_item(item)
 
 
 class ApbDriver(uvm_driver):
@@ -278,7 +323,7 @@ class Coverage(uvm_subscriber):
         size = COVER_BINS["frame size"]
         self.bins["frame size"][size[0] if beats == 1 else size[1] if beats < FINALISER_BEATS else size[2]] += 1
         self.bins["frame kind"][matched.error_kind] += 1
-        self.bins["source gaps"]["random" if matched.frame.item.idle else "none"] += 1
+        self.bins["source gaps"]["random" if matched.frame.gaps else "none"] += 1
         self.bins["sink back-pressure"]["stalled" if matched.frame.stalls else "never"] += 1
         self.bins["label"][COVER_BINS["label"][matched.result.label]] += 1
         self.bins["low_conf"][str(int(matched.result.low_conf))] += 1

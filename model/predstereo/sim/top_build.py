@@ -31,6 +31,20 @@ def top_parameters(squarer: str = "SERIAL", profile: str = "SPEED") -> dict[str,
     return params
 
 
+SRAM_TOP = "predstereo_sram_top"
+# predstereo_sram_top's defaults (rtl/predstereo_sram_top.v).
+SRAM_ADDR_WIDTH = 20
+SRAM_READ_LATENCY = 1
+
+
+def sram_top_parameters(squarer: str = "SERIAL", profile: str = "SPEED", latency: int = SRAM_READ_LATENCY,
+                        addr_width: int = SRAM_ADDR_WIDTH) -> dict[str, object]:
+    """predstereo_sram_top's parameters: predstereo_top's, and the SRAM's read latency and address width."""
+    if latency not in (1, 2):
+        raise InputError(f"READ_LATENCY must be 1 or 2, not {latency}")
+    return {**top_parameters(squarer, profile), "READ_LATENCY": latency, "ADDR_WIDTH": addr_width}
+
+
 def simulate(beats: np.ndarray, last: np.ndarray, tree_dir: Path, sim: str, squarer: str, profile: str = "SPEED") -> dict:
     """Run predstereo_top on these beats with the tree files of `tree_dir`; the top_run report."""
     work = BUILD_DIR / "run"
