@@ -8,6 +8,8 @@ STAMP    := $(VENV)/.installed
 SIM      ?= verilator
 # RTL build profile of make sim: SPEED (the FPGA build) or AREA (the ASIC build).
 PROFILE  ?= SPEED
+# How the frame reaches the block in make sim: stream (predstereo_top) or sram (predstereo_sram_top's SRAM reader).
+FRONT    ?= stream
 LEFT     ?=
 RIGHT    ?=
 PYTEST_ARGS ?=
@@ -106,7 +108,7 @@ report: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo evaluate --table data/default.csv --out reports
 
 sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
-	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
+	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) --front $(FRONT) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
 
 test: $(STAMP) check-icarus
 	$(VENV_ENV) $(PY) -m pytest -m "not slow" -n $(TEST_JOBS) --dist worksteal --durations=25 $(PYTEST_ARGS)

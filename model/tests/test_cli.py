@@ -106,6 +106,20 @@ def test_sim_matches_the_model(pair: tuple, sim: str) -> None:
     assert 0 < report["latency"] <= 512 and report["cycles"] == beats + report["latency"]
 
 
+@pytest.mark.parametrize(("sim", "latency"), [("verilator", 2), pytest.param("icarus", 1, marks=pytest.mark.slow)])
+def test_sim_through_the_sram_front_end(pair: tuple, sim: str, latency: int) -> None:
+    """--front sram: the same result as the stream, read through predstereo_sram_top's SRAM; the frame's
+    clocks from the start are the stream's from the first beat plus READ_LATENCY + 1."""
+    left_path, right_path, left, right = pair
+    done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--sim", sim, "--front", "sram",
+                      "--read-latency", str(latency), "--json")
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout)
+    assert report["match"] is True and report["results_out"] == 1 and report["front"] == "sram"
+    assert report["features"] == list(pair_features(left, right).vector())
+    assert report["start_to_result"] == report["cycles"] + latency + 1
+
+
 def test_predict_uses_the_tree(pair: tuple, tmp_path: Path) -> None:
     from predstereo.paths import INIT_DIR
     from predstereo.predictor import predict

@@ -1,4 +1,4 @@
-"""`predstereo sim`: predstereo_top on a stereo pair in simulation, beside the golden model."""
+"""`predstereo sim`: predstereo_top (or predstereo_sram_top) on a stereo pair in simulation, beside the golden model."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from .. import regmap
 from ..features import stream_features
 from ..predictor import DEFAULT_CONF_MIN, predict
 from ..sim.runner import SIMULATORS, check_simulator
-from ..sim.top_build import PROFILES, simulate
+from ..sim.top_build import FRONTS, PROFILES, SRAM_READ_LATENCY, simulate
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
 from .tree_args import add_tree_option, read_tree
@@ -27,6 +27,11 @@ def register(commands: argparse._SubParsersAction) -> None:
                              "see docs/PERFORMANCE.md)")
     parser.add_argument("--profile", choices=PROFILES, default="SPEED",
                         help="RTL build profile (default: SPEED, the FPGA build; AREA is the ASIC build, see docs/ARCHITECTURE.md)")
+    parser.add_argument("--front", choices=FRONTS, default="stream",
+                        help="how the frame reaches the block: stream (predstereo_top's AXI4-Stream port, the default) or "
+                             "sram (predstereo_sram_top, the frame written into a dual-port SRAM model and read by its reader)")
+    parser.add_argument("--read-latency", type=int, choices=(1, 2), default=SRAM_READ_LATENCY,
+                        help=f"with --front sram: the SRAM's read latency in clocks (default {SRAM_READ_LATENCY})")
     parser.add_argument("--json", action="store_true", help="print the comparison as JSON")
     parser.set_defaults(run=run)
 
@@ -40,10 +45,11 @@ def run(args: argparse.Namespace) -> int:
     model = predict(pair, feats.vector(), DEFAULT_CONF_MIN)
     expected = {"features": list(feats.vector()), "N": feats.N, "label": int(model.label[0]),
                 "confidence": int(model.confidence[0]), "low_conf": bool(model.low_conf[0]), "error": False}
+    front = "stream" if args.front == "stream" else f"SRAM front end, read latency {args.read_latency}"
     print(f"simulating {label_text}: {left.shape[1]}x{left.shape[0]}, {len(stream):,} beats on {args.sim} "
-          f"({args.profile} profile) "
+          f"({args.profile} profile, {front}) "
           f"with the tree in {args.tree} ...", file=sys.stderr, flush=True)
-    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer, args.profile)
+    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer, args.profile, args.front, args.read_latency)
     results = report["results"]
     out = results[0] if results else {}
     regs = report["registers"]
@@ -54,11 +60,13 @@ def run(args: argparse.Namespace) -> int:
     match = len(results) == 1 and rtl == expected and registers_agree and regs["FRAME_COUNT"] == 1
     cycles = out["cycle"] - report["first_beat"] + 1 if out else None
     latency = out["cycle"] - report["last_beat"] if out else None
+    from_start = out["cycle"] - report["start"] + 1 if out and report.get("start") is not None else None
     summary = {**{k: rtl[k] for k in ("features", "label", "confidence", "low_conf")},
                "algorithm": names[rtl["label"]] if rtl["label"] in (0, 1) else None,
                "N": rtl["N"], "error": rtl["error"], "model": expected, "beats": len(stream), "cycles": cycles,
                "latency": latency, "results_out": len(results), "apb_transfers": report["apb_transfers"],
-               "simulator": args.sim, "profile": args.profile, "match": match}
+               "simulator": args.sim, "profile": args.profile, "front": args.front, "start_to_result": from_start,
+               "match": match}
     if args.json:
         print(json.dumps(summary))
         return 0 if match else 1
@@ -67,7 +75,10 @@ def run(args: argparse.Namespace) -> int:
     rows += [(k, rtl[k], expected[k]) for k in ("N", "label", "confidence", "low_conf", "error")]
     for name, got, want in rows:
         print(f"{name:<12} {got!s:>10} {want!s:>10}{'' if got == want else '   <-- differs'}")
-    print(f"choice: {names[expected['label']]}; tree loaded by {report['apb_transfers'] - 8} APB writes")
+    print(f"choice: {names[expected['label']]}; tree loaded by {report['tree_writes']} APB writes")
     print(f"beats {len(stream)}, first beat to result {cycles} clocks, latency after the last beat {latency} clocks")
+    if from_start is not None:
+        print(f"SRAM front end: start to result {from_start} clocks "
+              f"(start to first beat {report['first_beat'] - report['start']}, read latency {args.read_latency})")
     print("PASS" if match else f"FAIL ({len(results)} results for 1 frame)" if len(results) != 1 else "FAIL")
     return 0 if match else 1

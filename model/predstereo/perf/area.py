@@ -39,6 +39,12 @@ MODULES = {
     "whole block, speed profile": ("predstereo_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'}),
     "whole block, area profile": ("predstereo_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'}),
     "whole block, squarer MUL": ("predstereo_top", {"SQUARER": '"MUL"'}),
+    # The SRAM front end (SPEC 7).
+    "SRAM reader, READ_LATENCY 1": ("predstereo_sram_reader", {"READ_LATENCY": 1}),
+    "SRAM reader, READ_LATENCY 2": ("predstereo_sram_reader", {"READ_LATENCY": 2}),
+    "SRAM registers": ("predstereo_sram_regs", {}),
+    "whole block with SRAM front end, area profile": ("predstereo_sram_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'}),
+    "whole block with SRAM front end, speed profile": ("predstereo_sram_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'}),
 }
 SLOW_MODULES = {
     "squarer LUT (with the 65536x16 table)": ("predstereo_squarer", {"SQUARER": '"LUT"', "ROM_FILE": ROM}),

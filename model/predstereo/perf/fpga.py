@@ -29,7 +29,12 @@ SEEDS = (1, 2, 3)
 BUILDS = {"SERIAL": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'},
           "area profile": {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'},
           "MUL": {"SQUARER": '"MUL"'},
-          "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'}}
+          "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'},
+          # The SRAM front end (SPEC 7): the reader alone, and predstereo_sram_top around the speed profile.
+          "SRAM reader": {"READ_LATENCY": 1},
+          "SRAM front end, speed profile": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "READ_LATENCY": 1}}
+# The builds whose top is not predstereo_top.
+BUILD_TOPS = {"SRAM reader": "predstereo_sram_reader", "SRAM front end, speed profile": "predstereo_sram_top"}
 SPEED_PROFILE_BUILD = "SERIAL"
 # Further speed grades, each for a build above: name -> (build, grade).
 GRADES = {"SERIAL, speed grade 8": ("SERIAL", 8)}
@@ -105,8 +110,9 @@ def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "pred
         result["builds"] = json.loads(previous.read_text()).get("builds", {})
     for name, params in builds.items():
         print(f"synth_ecp5 {name} ...", file=sys.stderr, flush=True)
-        synth_ecp5(file_tag(name), params, folder, top)
-        result["builds"][name] = seeds_summary(file_tag(name), name, seeds, folder, BASE_GRADE)
+        build_top = BUILD_TOPS.get(name, top)
+        synth_ecp5(file_tag(name), params, folder, build_top)
+        result["builds"][name] = {"top": build_top, **seeds_summary(file_tag(name), name, seeds, folder, BASE_GRADE)}
     for name, (build, speed) in grades.items():
         if build in builds:
             result["builds"][name] = seeds_summary(file_tag(build), name, seeds, folder, speed)

@@ -38,20 +38,22 @@ class SramFront:
         self.handshakes: list[int] = []
         self.lasts: list[bool] = []
         self.stall_cycles = 0  # clocks a beat waited with tready low
+        self.starts: list[int] = []  # the rising edge at which the reader took each frame's start
         self.ctrl_for_start: int | None = None  # None: start by the pin; else the CTRL word written with bit 3
         dut.frame_start.value = 0
         cocotb.start_soon(self.run())
 
     async def run(self) -> None:
         """Every clock: the SRAM's reads, and the beat the reader hands over (its tvalid, tready and
-        tlast are registers', so they are settled at the falling edge)."""
+        tlast are registers', so they are settled at the falling edge). A handshake is numbered by
+        the rising edge that takes the beat, as StreamSource numbers it: the next one, cycle() + 1."""
         dut = self.dut
         while True:
             await FallingEdge(dut.clk)
             self.sram.step()
             if int(dut.beat_tvalid.value):
                 if int(dut.beat_tready.value):
-                    self.handshakes.append(cycle())
+                    self.handshakes.append(cycle() + 1)
                     self.lasts.append(bool(int(dut.beat_tlast.value)))
                 else:
                     self.stall_cycles += 1
@@ -76,6 +78,9 @@ class SramFront:
         while int(dut.frame_busy.value):
             await FallingEdge(dut.clk)
         before = len(self.handshakes)
+        # The rising edge at which the reader takes the start: the next one for the pin; for CTRL bit 3,
+        # the write's access edge (two on) and the registered start's (three on).
+        self.starts.append(cycle() + (1 if self.ctrl_for_start is None else 3))
         if self.ctrl_for_start is None:
             dut.frame_start.value = 1
             await FallingEdge(dut.clk)

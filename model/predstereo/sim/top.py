@@ -1,4 +1,4 @@
-"""Bench components for `predstereo_top`: result monitor, tree loading over APB, and a TB."""
+"""Bench components for `predstereo_top` and `predstereo_sram_top`: result monitor, tree loading over APB, and a TB."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from ..treefiles import TreePair, node_words
 from .apb import ApbMaster
 from .axis import StreamSource
 from .bench import cycle, start_clock_and_reset
+from .sram_front import SramFront
 
 
 @dataclass(frozen=True)
@@ -61,15 +62,25 @@ def tree_writes(pair: TreePair) -> list[tuple[int, int]]:
 
 
 class TopTB:
-    def __init__(self, dut: SimHandleBase) -> None:
+    """predstereo_top with a stream source, or (`sram` = (READ_LATENCY, ADDR_WIDTH)) predstereo_sram_top
+    with frames sent through its SRAM; `source.send(stream)` and `source.handshakes` work for both."""
+
+    def __init__(self, dut: SimHandleBase, sram: tuple[int, int] | None = None) -> None:
         self.dut = dut
-        self.source = StreamSource(dut)
+        self.sram = sram
+        self.source: StreamSource | SramFront | None = None if sram else StreamSource(dut)
         self.apb = ApbMaster(dut)
         self.monitor = ResultMonitor(dut)
+
+    async def program(self, writes: list[tuple[int, int]]) -> None:
+        for address, word in writes:
+            await self.apb.write(address, word)
 
     async def start(self) -> None:
         await start_clock_and_reset(self.dut)
         cocotb.start_soon(self.monitor.run())
+        if self.sram is not None:
+            self.source = SramFront(self.dut, *self.sram, program=self.program)
 
     async def load_tree(self, pair: TreePair) -> None:
         for address, word in tree_writes(pair):

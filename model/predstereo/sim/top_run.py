@@ -1,5 +1,6 @@
 """cocotb bench behind `predstereo sim`: loads a tree over APB, streams one
-stored frame through predstereo_top, and writes what came out."""
+stored frame through predstereo_top (or, with FRONT_ENV set, reads it through
+predstereo_sram_top's SRAM), and writes what came out."""
 
 from __future__ import annotations
 
@@ -13,20 +14,25 @@ import numpy as np
 from .. import regmap
 from ..stream import Stream
 from ..treefiles import read_tree_files
-from .top import TopTB
+from .sram_front import SramFront
+from .top import TopTB, tree_writes
 
 INPUT_ENV = "PREDSTEREO_SIM_INPUT"
 TREE_ENV = "PREDSTEREO_SIM_TREE"
 OUTPUT_ENV = "PREDSTEREO_SIM_OUTPUT"
+# "READ_LATENCY,ADDR_WIDTH" of predstereo_sram_top; unset for predstereo_top.
+FRONT_ENV = "PREDSTEREO_SIM_SRAM"
 
 
 @cocotb.test(timeout_time=400, timeout_unit="ms")
 async def stream_pair(dut: object) -> None:
     data = np.load(os.environ[INPUT_ENV])
     stream = Stream(data["beats"], data["last"].astype(bool))
-    tb = TopTB(dut)
+    sram = os.environ.get(FRONT_ENV, "")
+    tb = TopTB(dut, tuple(int(v) for v in sram.split(",")) if sram else None)  # type: ignore[arg-type]
     await tb.start()
-    await tb.load_tree(read_tree_files(Path(os.environ[TREE_ENV])))
+    tree = read_tree_files(Path(os.environ[TREE_ENV]))
+    await tb.load_tree(tree)
     await tb.source.send(stream)
     last_beat = tb.source.handshakes[-1]
     await tb.wait_results(1)
@@ -40,6 +46,8 @@ async def stream_pair(dut: object) -> None:
     report = {
         "results": [r.__dict__ for r in tb.monitor.results],
         "first_beat": tb.source.handshakes[0],
+        "start": tb.source.starts[0] if isinstance(tb.source, SramFront) else None,
+        "tree_writes": len(tree_writes(tree)),
         "last_beat": last_beat,
         "stall_cycles": tb.source.stall_cycles,
         "registers": registers,
