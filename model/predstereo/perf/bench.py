@@ -1,4 +1,5 @@
-"""`make bench`: clocks per frame of predstereo_top from Verilator simulation, and simulation and model speed.
+"""`make bench`: clocks per frame of predstereo_top (and of predstereo_sram_top, through its SRAM) from Verilator
+simulation, and simulation and model speed.
 
 Writes reports/bench.json, reports/bench.md and reports/bench.png (the shape
 of the paper's Fig. 4). Clock counts do not drift with machine load; the
@@ -33,19 +34,26 @@ def random_pair(width: int, height: int, seed: int) -> tuple[np.ndarray, np.ndar
     return left, right
 
 
-def frame_clocks(width: int, height: int, sim: str, profile: str = "SPEED") -> dict:
+SRAM_LATENCIES = (1, 2)
+
+
+def frame_clocks(width: int, height: int, sim: str, profile: str = "SPEED", front: str = "stream",
+                 read_latency: int = 1) -> dict:
+    """One frame's clocks. Stream: first beat to result. SRAM front end: from the clock the reader takes
+    its start to the result (`clocks`), beside the first-beat count (`clocks_from_first_beat`)."""
     left, right = random_pair(width, height, width * height)
     stream = pack_pair(left, right)
     started = time.monotonic()
-    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL", profile)
+    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL", profile, front, read_latency)
     wall = time.monotonic() - started
     result = report["results"][0]
     beats = len(stream)
     latency = result["cycle"] - report["last_beat"]
-    total = result["cycle"] - report["first_beat"] + 1
+    from_first = result["cycle"] - report["first_beat"] + 1
+    total = from_first if front == "stream" else result["cycle"] - report["start"] + 1
     return {"beats": beats, "stream_clocks": report["last_beat"] - report["first_beat"] + 1, "latency": latency,
-            "clocks": total, "bound": -(-width * height // 21) + latency, "wall_s": round(wall, 2),
-            "sim_clocks_per_s": round(total / wall, 1)}
+            "clocks": total, "clocks_from_first_beat": from_first, "bound": -(-width * height // 21) + latency,
+            "wall_s": round(wall, 2), "sim_clocks_per_s": round(total / wall, 1)}
 
 
 def model_milliseconds(repeats: int = 5) -> float:
@@ -88,8 +96,19 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
         print(f"simulating {width}x{height}, area profile ...", file=sys.stderr, flush=True)
         row = frame_clocks(width, height, "verilator", "AREA")
         area_rows[f"{width}x{height}"] = {k: row[k] for k in ("beats", "stream_clocks", "latency", "clocks", "bound")}
+    sram_rows: dict = {}
+    for latency in SRAM_LATENCIES:
+        for width, height in sizes:
+            name = f"{width}x{height}"
+            print(f"simulating {name} through the SRAM front end, READ_LATENCY {latency} ...", file=sys.stderr, flush=True)
+            row = frame_clocks(width, height, "verilator", "SPEED", "sram", latency)
+            sram_rows[f"{name}, READ_LATENCY {latency}"] = {
+                **{k: row[k] for k in ("beats", "latency", "clocks", "clocks_from_first_beat")},
+                "read_latency": latency, "stream_clocks_per_frame": rows[name]["clocks"],
+                "extra_over_stream": row["clocks"] - rows[name]["clocks"]}
     icarus = frame_clocks(320, 240, "icarus")
-    result = {"frames": rows, "area_profile_frames": area_rows, "fmax_mhz": fmax, "fmax_source": fmax_source,
+    result = {"frames": rows, "area_profile_frames": area_rows, "sram_front_end_frames": sram_rows,
+              "fmax_mhz": fmax, "fmax_source": fmax_source,
               # Per run, start-up and APB loading included: the largest frame for Verilator, 320x240 for Icarus.
               "sim_speed_clocks_per_s": {"verilator": max(rows.values(), key=lambda r: r["clocks"])["sim_clocks_per_s"],
                                          "icarus": icarus["sim_clocks_per_s"]},
@@ -106,6 +125,12 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
     lines += ["", "Area profile (PROFILE \"AREA\", the ASIC build):", "",
               "| frame | beats | clocks first beat to result | latency | bound ceil(N/21)+latency |", "|---|---|---|---|---|"]
     lines += [f"| {name} | {r['beats']} | {r['clocks']} | {r['latency']} | {r['bound']} |" for name, r in area_rows.items()]
+    lines += ["", "SRAM front end (predstereo_sram_top, speed profile): clocks from the reader taking its start to the "
+              "result, against the stream's first beat to result (goal: at most READ_LATENCY + 2 more):", "",
+              "| frame | READ_LATENCY | clocks start to result | stream clocks | extra | latency after last beat |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {name.split(',')[0]} | {r['read_latency']} | {r['clocks']} | {r['stream_clocks_per_frame']} | "
+              f"{r['extra_over_stream']} | {r['latency']} |" for name, r in sram_rows.items()]
     lines += ["", f"Simulation speed: Verilator {result['sim_speed_clocks_per_s']['verilator']:.0f} clocks/s, "
               f"Icarus {result['sim_speed_clocks_per_s']['icarus']:.0f} clocks/s (wall clock on this machine, start-up included; "
               "Verilator on the 3840x2160 frame, Icarus on 320x240).",

@@ -1,0 +1,184 @@
+// Formal check: predstereo_sram_reader (SPEC section 7) against an SRAM
+// whose two ports answer READ_LATENCY clocks after an enable with the line
+// {zeros, address} and with free bits in every other clock. From any state,
+// with `rst` high in the first clock and free after it, and the start, the
+// frame settings and the sink's tready free in every clock:
+//   - a start while idle begins a frame (busy high until its last beat is
+//     handed on, or not at all for lines = 0); a start while busy is
+//     ignored and shows on start_ignored in its clock, and only then;
+//   - the reads of a frame are line k = 0, 1, ... of both images in order,
+//     from base + k (wrapping), each once, both ports together, never past
+//     the frame and never while idle;
+//   - the k-th beat handed on is {right line k, left line k}, tlast exactly
+//     on k = lines - 1: none lost, doubled or reordered, whatever tready does;
+//   - a beat offered and not taken stays, unchanged, to the next clock.
+// The harness counts a frame's reads and beats; with probes of the reader's
+// counters (connected in formal/sram_reader.sby) the counts are inductive.
+`default_nettype none
+
+module sram_reader_check #(
+    parameter integer READ_LATENCY = 1  // the SRAM under the reader: 1 or 2
+) (
+    input wire                  clk,
+    input wire                  rst_in,
+    input wire                  start,
+    input wire [AW-1:0]         left_base,
+    input wire [AW-1:0]         right_base,
+    input wire [AW-1:0]         lines,
+    input wire                  m_axis_tready,
+    input wire [511:0]          garbage_l,
+    input wire [511:0]          garbage_r
+);
+
+  localparam integer AW = 4;  // 16 lines: every length and the wrap within reach
+
+  reg first = 1'b1;
+  always @(posedge clk) first <= 1'b0;
+  wire rst = first || rst_in;
+
+  wire          busy, start_ignored, sram_l_en, sram_r_en, tvalid, tlast;
+  wire [AW-1:0] sram_l_addr, sram_r_addr;
+  wire [1023:0] tdata;
+
+  // The SRAM: a read's address, READ_LATENCY clocks on, as the line's contents.
+  reg [AW-1:0] due_l_q [0:1];
+  reg [AW-1:0] due_r_q [0:1];
+  reg [1:0]    due_q;
+  always @(posedge clk) begin
+    due_q      <= {due_q[0], sram_l_en};
+    due_l_q[0] <= sram_l_addr;
+    due_l_q[1] <= due_l_q[0];
+    due_r_q[0] <= sram_r_addr;
+    due_r_q[1] <= due_r_q[0];
+  end
+  wire [511:0] rdata_l = due_q[READ_LATENCY-1] ? {{(512-AW){1'b0}}, due_l_q[READ_LATENCY-1]} : garbage_l;
+  wire [511:0] rdata_r = due_q[READ_LATENCY-1] ? {{(512-AW){1'b0}}, due_r_q[READ_LATENCY-1]} : garbage_r;
+
+  predstereo_sram_reader #(
+      .ADDR_WIDTH  (AW),
+      .READ_LATENCY(READ_LATENCY)
+  ) dut (
+      .clk          (clk),
+      .rst          (rst),
+      .start        (start),
+      .left_base    (left_base),
+      .right_base   (right_base),
+      .lines        (lines),
+      .busy         (busy),
+      .start_ignored(start_ignored),
+      .sram_l_en    (sram_l_en),
+      .sram_l_addr  (sram_l_addr),
+      .sram_l_rdata (rdata_l),
+      .sram_r_en    (sram_r_en),
+      .sram_r_addr  (sram_r_addr),
+      .sram_r_rdata (rdata_r),
+      .m_axis_tdata (tdata),
+      .m_axis_tvalid(tvalid),
+      .m_axis_tready(m_axis_tready),
+      .m_axis_tlast (tlast)
+  );
+
+  // Probes of the reader's state (formal/sram_reader.sby connects them after flattening).
+  wire [1:0]    probe_outstanding;  // dut.outstanding_q
+  wire [1:0]    probe_held;         // dut.held_q
+  wire [AW-1:0] probe_to_issue;     // dut.to_issue_q
+  wire          probe_head;         // dut.head_q
+  wire          probe_tail;         // dut.tail_q
+  wire [1024:0] probe_skid0;        // dut.skid_q[0]
+  wire [1024:0] probe_skid1;        // dut.skid_q[1] (READ_LATENCY 2)
+  wire [READ_LATENCY-1:0] probe_landing_raw;  // dut.landing_q
+  wire [READ_LATENCY-1:0] probe_last_raw;     // dut.last_q
+  wire [1:0]    probe_landing = {{(2-READ_LATENCY){1'b0}}, probe_landing_raw};
+  wire [1:0]    probe_last    = {{(2-READ_LATENCY){1'b0}}, probe_last_raw};
+
+  // What the frame should be: settings at its start, reads issued, beats handed on.
+  reg          active_q;
+  reg [AW-1:0] base_l_q, base_r_q, lines_q;
+  reg [AW:0]   issued_q, handed_q;
+  wire         accept    = start && !busy;
+  wire         handshake = tvalid && m_axis_tready;
+  always @(posedge clk) begin
+    if (rst) begin
+      active_q <= 1'b0;
+      issued_q <= 0;
+      handed_q <= 0;
+    end else if (accept) begin
+      active_q <= (lines != 0);
+      base_l_q <= left_base;
+      base_r_q <= right_base;
+      lines_q  <= lines;
+      issued_q <= 0;
+      handed_q <= 0;
+    end else begin
+      if (sram_l_en) issued_q <= issued_q + 1'b1;
+      if (handshake) handed_q <= handed_q + 1'b1;
+      if (handshake && tlast) active_q <= 1'b0;
+    end
+  end
+
+  wire [AW-1:0] line_in  = handed_q[AW-1:0];
+  wire [AW-1:0] read_at  = issued_q[AW-1:0];
+  // The landing line's index and the index of the line behind the head of the buffer.
+  wire [AW:0]   landing_index = handed_q + probe_held;
+
+  reg past_valid = 1'b0;
+  always @(posedge clk) past_valid <= 1'b1;
+
+  always @(*) begin
+    if (!first) begin
+      assert (busy == active_q);
+      assert (start_ignored == (start && busy));
+      assert (sram_l_en == sram_r_en);
+      if (sram_l_en) assert (active_q && issued_q < lines_q);
+      if (active_q) assert (sram_l_addr == base_l_q + read_at && sram_r_addr == base_r_q + read_at);
+      if (tvalid) assert (active_q && handed_q < issued_q);
+      if (handshake) begin
+        assert (tdata[511:0]    == {{(512-AW){1'b0}}, base_l_q + line_in});
+        assert (tdata[1023:512] == {{(512-AW){1'b0}}, base_r_q + line_in});
+        assert (tlast == (handed_q + 1'b1 == lines_q));
+      end
+      // Inductive strengthening: the reader's counters against the harness's.
+      assert (probe_outstanding == issued_q - handed_q && probe_outstanding <= READ_LATENCY);
+      assert (probe_held <= READ_LATENCY);
+      assert (probe_outstanding == probe_held + probe_landing[0] + probe_landing[1]);
+      assert (issued_q <= lines_q || !active_q);
+      if (active_q) assert (probe_to_issue == lines_q - issued_q[AW-1:0] && handed_q <= lines_q);
+      if (!active_q) assert (probe_outstanding == 0 && probe_to_issue == 0);
+      if (READ_LATENCY == 1) begin
+        assert (probe_landing[1] == 1'b0 && !probe_head && !probe_tail);
+        if (probe_held != 0) assert (probe_skid0 == {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
+                                                     {(512-AW){1'b0}}, base_l_q + line_in});
+        if (probe_landing[0]) assert (probe_last[0] == (landing_index + 1'b1 == lines_q) && due_q[0]
+                                      && due_l_q[0] == base_l_q + landing_index[AW-1:0]
+                                      && due_r_q[0] == base_r_q + landing_index[AW-1:0]);
+      end else begin
+        assert (probe_tail == (probe_head ^ (probe_held == 2'd1)));
+        if (probe_held != 0) assert ((probe_head ? probe_skid1 : probe_skid0) ==
+                                     {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
+                                      {(512-AW){1'b0}}, base_l_q + line_in});
+        if (probe_held == 2) assert ((probe_head ? probe_skid0 : probe_skid1) ==
+                                     {handed_q + 2'd2 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in + 1'b1,
+                                      {(512-AW){1'b0}}, base_l_q + line_in + 1'b1});
+        // The read landing now, and the one behind it, carry the next indices after the buffer.
+        if (probe_landing[1]) assert (probe_last[1] == (landing_index + 1'b1 == lines_q) && due_q[1]
+                                      && due_l_q[1] == base_l_q + landing_index[AW-1:0]
+                                      && due_r_q[1] == base_r_q + landing_index[AW-1:0]);
+        if (probe_landing[0]) assert (probe_last[0] == (landing_index + probe_landing[1] + 1'b1 == lines_q) && due_q[0]
+                                      && due_l_q[0] == base_l_q + landing_index[AW-1:0] + probe_landing[1]
+                                      && due_r_q[0] == base_r_q + landing_index[AW-1:0] + probe_landing[1]);
+      end
+      // While a frame runs, the SRAM answers exactly the reads the reader waits for.
+      if (READ_LATENCY == 1 && active_q) assert (due_q[0] == probe_landing[0]);
+    end
+  end
+
+  // A beat offered and not taken stays, unchanged.
+  always @(posedge clk) begin
+    if (past_valid && !first && !rst && $past(tvalid && !m_axis_tready && !rst && !first)) begin
+      assert (tvalid && tdata == $past(tdata) && tlast == $past(tlast));
+    end
+  end
+
+endmodule
+
+`default_nettype wire
