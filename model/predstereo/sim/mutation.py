@@ -41,6 +41,9 @@ TOP_AREA = "tb/top/test_top.py::test_top_area_profile[verilator]"
 DATAPATH_AREA = "tb/datapath/test_datapath.py::test_datapath_area_profile[verilator]"
 OVERFLOW_AREA = "tb/datapath/test_datapath.py::test_datapath_area_overflow[verilator]"
 OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
+READER_1 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-verilator]"
+READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-verilator]"
+TOP_SRAM = "tb/top/test_top.py::test_top_sram[verilator-1-SPEED]"
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_dark_detect.v": (("tb/dark_detect/test_dark_detect.py::test_dark_detect[verilator]",), ("dark_detect",)),
@@ -62,6 +65,9 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol", "top_latency.area", "top_latency.speed")),
+    "predstereo_sram_reader.v": ((READER_1, READER_2, TOP_SRAM), ("sram_reader.latency1", "sram_reader.latency2")),
+    "predstereo_sram_regs.v": ((TOP_SRAM,), ()),
+    "predstereo_sram_top.v": ((TOP_SRAM,), ()),
 }
 
 
@@ -368,6 +374,62 @@ MUTANTS: tuple[Mutant, ...] = (
         "if (pred_valid) error_q <= proto_q || overflow_q;",
         "if (pred_valid) error_q <= proto_q;",
         "an overflowed frame not flagged as an error",
+    ),
+    Mutant(
+        "reader_room",
+        "predstereo_sram_reader.v",
+        "wire room  = (outstanding_q < MAX_OUT) || pop;",
+        "wire room  = (outstanding_q <= MAX_OUT) || pop;",
+        "off by one: a read issued with no place for its line under back-pressure",
+    ),
+    Mutant(
+        "reader_push",
+        "predstereo_sram_reader.v",
+        "wire push = landing && !(!held_any && m_axis_tready);",
+        "wire push = landing && !m_axis_tready;",
+        "a line landing while an older one waits is dropped (read latency 2 only)",
+    ),
+    Mutant(
+        "reader_busy_early",
+        "predstereo_sram_reader.v",
+        "if (pop && m_axis_tlast) busy_q <= 1'b0;",
+        "if (issue && issue_last) busy_q <= 1'b0;",
+        "busy falls when the last read is issued, before its line is handed on",
+    ),
+    Mutant(
+        "reader_restart",
+        "predstereo_sram_reader.v",
+        "wire accept = start && !busy_q;",
+        "wire accept = start;",
+        "a start while busy restarts the reader instead of being ignored",
+    ),
+    Mutant(
+        "reader_right_address",
+        "predstereo_sram_reader.v",
+        "      addr_r_q <= addr_r_q + 1'b1;",
+        "      addr_r_q <= addr_l_q + 1'b1;",
+        "the right port follows the left port's address",
+    ),
+    Mutant(
+        "sram_regs_w1c",
+        "predstereo_sram_regs.v",
+        "(ignored_q && !(write && at_status && pwdata[5]) && !soft_reset)",
+        "(ignored_q && !soft_reset)",
+        "STATUS bit 5 no longer clears by W1C",
+    ),
+    Mutant(
+        "sram_regs_soft_reset",
+        "predstereo_sram_regs.v",
+        "(ignored_q && !(write && at_status && pwdata[5]) && !soft_reset)",
+        "(ignored_q && !(write && at_status && pwdata[5]))",
+        "a soft reset leaves STATUS bit 5 set",
+    ),
+    Mutant(
+        "sram_top_pslverr",
+        "predstereo_sram_top.v",
+        "assign pslverr    = top_pslverr && !sram_owns;",
+        "assign pslverr    = top_pslverr;",
+        "the SRAM registers answer with pslverr, as unmapped in predstereo_top",
     ),
 )
 
