@@ -25,6 +25,9 @@ from predstereo.sim.stimulus import bench_rng
 from tb_support import run
 
 MAX_LINES = 300
+# Simulated time per test: about 10x what each needs, so a reader that never finishes fails, not hangs.
+TIMEOUT_MS = 3
+SWEEP_TIMEOUT_MS = 15
 
 
 def ready_pattern(rng: np.random.Generator, name: str) -> Iterator[bool]:
@@ -111,7 +114,10 @@ class ReaderTB:
         held: tuple[int, bool] | None = None  # a beat offered and not taken in the clock before
         first = True
         idle_after = 0
+        # The most clocks a frame may take: the slowest pattern is ready one clock in about seven.
+        limit = 10 * frame.lines + 50
         while True:
+            assert cycle() - outcome.start < limit, f"the frame of {frame.lines} lines took over {limit} clocks"
             dut.start.value = int(first)
             dut.m_axis_tready.value = tready = next(ready)
             await Timer(1, "ns")
@@ -175,7 +181,7 @@ async def start(dut: object) -> ReaderTB:
     return tb
 
 
-@cocotb.test()
+@cocotb.test(timeout_time=SWEEP_TIMEOUT_MS, timeout_unit="ms")
 async def every_length(dut: object) -> None:
     """Every length from 0 to MAX_LINES (past SHORT_LINES, every STRIDE-th), each with a
     back-pressure pattern and bases of its own."""
@@ -189,7 +195,7 @@ async def every_length(dut: object) -> None:
             assert not outcome.beats
 
 
-@cocotb.test()
+@cocotb.test(timeout_time=TIMEOUT_MS, timeout_unit="ms")
 async def starts_while_busy(dut: object) -> None:
     """Extra starts at random clocks while a frame runs, and one in the clock of its last beat:
     each is reported on start_ignored and changes nothing; the frame after is read in full."""
@@ -201,7 +207,7 @@ async def starts_while_busy(dut: object) -> None:
         assert outcome.ignored_driven > 0 or lines == 1
 
 
-@cocotb.test()
+@cocotb.test(timeout_time=TIMEOUT_MS, timeout_unit="ms")
 async def back_to_back(dut: object) -> None:
     """With the sink always ready and each start in the first clock busy is low, frames follow
     one another READ_LATENCY + 2 clocks apart (last beat to next first beat), one beat a clock
@@ -242,7 +248,7 @@ async def step_clock(tb: ReaderTB, start_clock: int | None) -> list[tuple[int, i
     return taken
 
 
-@cocotb.test()
+@cocotb.test(timeout_time=TIMEOUT_MS, timeout_unit="ms")
 async def reset_mid_frame(dut: object) -> None:
     """rst in the middle of a frame under back-pressure: busy drops, nothing of that frame comes
     out after it, and the next frame is read in full."""
