@@ -78,7 +78,7 @@ module top_latency_check #(
   wire                        probe_soft_reset;   // dut.soft_reset: a soft reset's clock
   wire                        probe_pass;         // dut.pass_q: a beat taken now goes to the datapath
   // Where the frames inside are, for the induction's count invariant.
-  wire [1:0]                  probe_pending;      // datapath pending_q: last beat in, not handed to the finaliser
+  wire [1:0]                  probe_pending;      // line interface pending_q: last beat in, not handed to the finaliser
   wire                        probe_start;        // frame_acc start_q: handed over, the finaliser starts
   wire [8:0]                  probe_run;          // the finaliser contract's clocks_q: 0 idle, else in its run
   wire                        probe_features;     // feat_valid: the predictor starts
@@ -86,7 +86,7 @@ module top_latency_check #(
   wire                        probe_gate_valid;   // frame_acc gate_valid: a line reaches the sums
   wire                        probe_gate_last;    // frame_acc gate_last: that line ends its frame
   wire                        probe_ready;        // frame_acc ready_q: a finished frame waits for the handover
-  wire                        probe_beat_in;      // datapath beat_in: the datapath takes a beat
+  wire                        probe_beat_in;      // line interface beat_in: the datapath takes a beat
 
   // A reset drops what is inside at the end of the clocks it covers; a
   // result given out in such a clock may still belong to a frame taken

@@ -1,13 +1,13 @@
 // PredStereo feature datapath: an AXI4-Stream of 128-byte beats in, the four
 // features of SPEC section 3, N and the error flags out with a valid pulse.
 //
-// Pipeline: input register -> line checks (registered) -> masking, adder
-// and popcount trees (TREE_PIPE levels registered; the default, every sum
-// level, gives one carry chain a clock) -> frame accumulators (count, gate
-// and sum stages) -> snapshot -> finaliser. The stream runs at one beat per
-// clock; tready falls only when a finished frame would have to wait for a
-// finaliser still busy with the frame before (a frame shorter than the
-// finaliser's run of about 220 clocks).
+// Pipeline: line interface (input register, line checks, flow control) ->
+// masking, adder and popcount trees (TREE_PIPE levels registered; the
+// default, every sum level, gives one carry chain a clock) -> frame
+// accumulators (count, gate and sum stages) -> snapshot -> finaliser. The
+// stream runs at one beat per clock; tready falls only when a finished
+// frame would have to wait for a finaliser still busy with the frame before
+// (a frame shorter than the finaliser's run of about 220 clocks).
 //
 // PROFILE "AREA" drops the input and line registers: the line checks and
 // the trees work on the beat as it is taken, and TREE_PIPE's registers
@@ -39,7 +39,6 @@ module predstereo_datapath #(
 );
 
   localparam integer PIXELS_PER_LINE = 21;
-  localparam integer LINE_BITS       = 512;
   localparam integer DATA_BITS       = 3 * PIXELS_PER_LINE * 8;
   localparam integer SUM_WIDTH       = 8 + $clog2(PIXELS_PER_LINE);
   localparam integer COUNT_WIDTH     = 1 + $clog2(PIXELS_PER_LINE);
@@ -52,43 +51,6 @@ module predstereo_datapath #(
     end
   endfunction
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
-
-  // ---------------------------------------------------------------- input
-  wire [1023:0] beat_data;   // the beat, STAGED clocks after it is taken
-  wire          beat_valid;
-  wire          beat_last;
-  reg  [1:0]    pending_q;    // frames whose tlast is in but not yet handed to the finaliser
-  reg           frame_open_q;
-
-  wire finaliser_free, finaliser_free_next;
-  wire handover;
-  // Two finished frames can be held (pipeline or accumulators, and the
-  // snapshot); a third waits at the input: tready is
-  // (pending_q == 0) || (pending_q == 1 && finaliser_free). Both are
-  // registers, so tready is computed a clock ahead from their next values
-  // and is a register itself, the same signal clock for clock, with no
-  // logic between it and the upstream handshake. The late handshake only
-  // chooses between two precomputed answers.
-  reg        tready_q;
-  wire       beat_in      = s_axis_tvalid && tready_q;
-  wire       last_in      = beat_in && s_axis_tlast;
-  wire [1:0] pending_kept = pending_q - {1'b0, handover};   // pending_next without a new tlast
-  wire [1:0] pending_next = pending_kept + {1'b0, last_in};
-  wire       ready_if_none = (pending_kept == 2'd0) || (pending_kept == 2'd1 && finaliser_free_next);
-  wire       ready_if_last = (pending_kept == 2'd3) || (pending_kept == 2'd0 && finaliser_free_next);
-  assign s_axis_tready = tready_q;
-
-  always @(posedge clk) begin
-    if (rst) begin
-      pending_q    <= 2'd0;
-      tready_q     <= 1'b1;
-      frame_open_q <= 1'b0;
-    end else begin
-      pending_q    <= pending_next;
-      tready_q     <= last_in ? ready_if_last : ready_if_none;
-      if (beat_in) frame_open_q <= !s_axis_tlast;
-    end
-  end
 
   localparam integer STAGED = (PROFILE == "AREA") ? 0 : 1;  // input and line registers, and staged accumulators
 
@@ -106,73 +68,40 @@ module predstereo_datapath #(
     end
   endgenerate
 
-  // The data register takes every clock: beat_valid says whether it holds
-  // a beat, and an enable would fan one handshake out to 1024 flops.
-  predstereo_delay #(
-      .WIDTH(1024),
-      .DEPTH(STAGED)
-  ) u_beat_data (
-      .clk     (clk),
-      .rst     (1'b0),
-      .in_bits (s_axis_tdata),
-      .out_bits(beat_data)
-  );
-  predstereo_delay #(
-      .WIDTH(2),
-      .DEPTH(STAGED)
-  ) u_beat_flags (
-      .clk     (clk),
-      .rst     (rst),
-      .in_bits ({beat_in, s_axis_tlast}),
-      .out_bits({beat_valid, beat_last})
-  );
+  // ------------------------------------------------------ line interface
+  wire finaliser_free, finaliser_free_next;
+  wire handover;
 
   localparam integer MASK_COPIES = 3;  // slot masks per image, one per channel
 
-  // ---------------------------------------------------------- line decode
-  // The status checks take a clock of their own (inside line_decode); the
-  // pixel bytes and the side-band wait beside them.
-  wire [4:0]                 line_pixels;
+  wire [4:0]                             line_pixels;
   wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l, slot_valid_r;
-  wire                       line_proto_error;
+  wire                                   line_proto_error, line_last, line_valid;
+  wire [DATA_BITS-1:0]                   line_left, line_right;
+  wire                                   line_busy;
 
-  predstereo_line_decode #(
+  predstereo_line_interface #(
       .PIXELS_PER_LINE(PIXELS_PER_LINE),
       .MASK_COPIES    (MASK_COPIES),
-      .REGISTERED     (STAGED)
-  ) u_decode (
-      .clk         (clk),
-      .status_l    (beat_data[LINE_BITS-1 -: 8]),
-      .status_r    (beat_data[2*LINE_BITS-1 -: 8]),
-      .next_count_l(s_axis_tdata[LINE_BITS-8 +: 5]),
-      .next_count_r(s_axis_tdata[2*LINE_BITS-8 +: 5]),
-      .last        (beat_last),
-      .pixel_count (line_pixels),
-      .slot_valid_l(slot_valid_l),
-      .slot_valid_r(slot_valid_r),
-      .proto_error (line_proto_error)
-  );
-
-  // The pixel bytes wait beside the status checks (STAGED clocks).
-  wire [DATA_BITS-1:0] line_left, line_right;
-  wire                 line_last, line_valid;
-  predstereo_delay #(
-      .WIDTH(2 * DATA_BITS),
-      .DEPTH(STAGED)
-  ) u_line_data (
-      .clk     (clk),
-      .rst     (1'b0),
-      .in_bits ({beat_data[LINE_BITS +: DATA_BITS], beat_data[0 +: DATA_BITS]}),
-      .out_bits({line_right, line_left})
-  );
-  predstereo_delay #(
-      .WIDTH(2),
-      .DEPTH(STAGED)
-  ) u_line_flags (
-      .clk     (clk),
-      .rst     (rst),
-      .in_bits ({beat_valid, beat_last}),
-      .out_bits({line_valid, line_last})
+      .STAGED         (STAGED)
+  ) u_line (
+      .clk                (clk),
+      .rst                (rst),
+      .s_axis_tdata       (s_axis_tdata),
+      .s_axis_tvalid      (s_axis_tvalid),
+      .s_axis_tready      (s_axis_tready),
+      .s_axis_tlast       (s_axis_tlast),
+      .handover           (handover),
+      .finaliser_free_next(finaliser_free_next),
+      .line_valid         (line_valid),
+      .line_last          (line_last),
+      .line_pixels        (line_pixels),
+      .slot_valid_l       (slot_valid_l),
+      .slot_valid_r       (slot_valid_r),
+      .line_proto_error   (line_proto_error),
+      .line_left          (line_left),
+      .line_right         (line_right),
+      .busy               (line_busy)
   );
 
   // ----------------------------------------------------------- line stats
@@ -315,7 +244,7 @@ module predstereo_datapath #(
     else     valid_q <= finaliser_done;
   end
 
-  assign busy             = frame_open_q || (pending_q != 2'd0) || !finaliser_free || beat_valid || line_valid;
+  assign busy             = line_busy || !finaliser_free;
   assign feat_valid       = valid_q;
   assign feat_pixels      = pixels_q;
   assign feat_proto_error = proto_error_q;

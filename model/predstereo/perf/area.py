@@ -25,6 +25,7 @@ MODULES = {
     "dark region: detector (21 pixels)": ("predstereo_dark_detect", {}),
     "dark region: popcount tree": ("predstereo_adder_tree", {"IN_WIDTH": 1}),
     "line checks": ("predstereo_line_decode", {}),
+    "line interface (line checks, beat register, flow control)": ("predstereo_line_interface", {}),
     "divider (shared)": ("predstereo_divider", {}),
     "squarer SERIAL": ("predstereo_squarer", {"SQUARER": '"SERIAL"'}),
     "squarer MUL": ("predstereo_squarer", {"SQUARER": '"MUL"'}),

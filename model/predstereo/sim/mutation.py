@@ -58,6 +58,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
                                 DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA), ("top_latency.area", "top_latency.speed")),
     "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ("finaliser.serial",)),
     "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
+    "predstereo_line_interface.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
     "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
     "predstereo_predictor.v": (("tb/predictor/test_predictor.py::test_predictor[PARALLEL-verilator]",
                                 "tb/predictor/test_predictor.py::test_predictor[WALK-verilator]", TOP, TOP_AREA),
@@ -230,16 +231,16 @@ MUTANTS: tuple[Mutant, ...] = (
     ),
     Mutant(
         "datapath_ready_last",
-        "predstereo_datapath.v",
+        "predstereo_line_interface.v",
         "(pending_kept == 2'd0 && finaliser_free_next)",
         "(pending_kept == 2'd0)",
         "tready ignores a busy finaliser",
     ),
     Mutant(
         "datapath_busy",
-        "predstereo_datapath.v",
-        "assign busy             = frame_open_q || ",
-        "assign busy             = ",
+        "predstereo_line_interface.v",
+        "assign busy = frame_open_q || ",
+        "assign busy = ",
         "STATUS.busy ignores an open frame",
     ),
     Mutant(
@@ -321,7 +322,7 @@ MUTANTS: tuple[Mutant, ...] = (
     ),
     Mutant(
         "datapath_tready_early",
-        "predstereo_datapath.v",
+        "predstereo_line_interface.v",
         "(pending_kept == 2'd1 && finaliser_free_next);",
         "(pending_kept == 2'd1);",
         "tready lets a third frame in while the finaliser is busy: it waits two runs (latency past the bound)",
