@@ -116,18 +116,22 @@ module predstereo_frame_acc #(
     if (CLEARING == 0) begin : g_staged
       reg taken_valid_q, taken_last_q, taken_proto_q, taken_has_pixels_q;
       // A line is skipped (adds nothing) unless it has pixels and stays in
-      // range. Kept in copies (`keep`: synthesis would merge them back into
-      // one flop driving all 264 addend bits); reset skips.
-      (* keep *) reg [SKIP_COPIES-1:0] skip_q;
+      // range; reset skips. The decision is held in copies, each for three
+      // fields' addends, rather than one flop driving all 264 addend bits.
+      wire [SKIP_COPIES-1:0] skip_q;
       reg [TOTAL_WIDTH-1:0] line_word_q;
       always @(posedge clk) begin
         if (rst) taken_valid_q <= 1'b0;
         else     taken_valid_q <= line_valid;
       end
-      always @(posedge clk) begin
-        if (rst || !line_has_pixels || raw_overflow_q) skip_q <= {SKIP_COPIES{1'b1}};
-        else                                           skip_q <= {SKIP_COPIES{past_top}};
-      end
+      predstereo_copies #(
+          .WIDTH (1),
+          .COPIES(SKIP_COPIES)
+      ) u_skip (
+          .clk(clk),
+          .d  (rst || !line_has_pixels || raw_overflow_q || past_top),
+          .q  (skip_q)
+      );
       always @(posedge clk) begin
         taken_has_pixels_q <= line_has_pixels;
         taken_last_q  <= line_last;

@@ -88,10 +88,10 @@ module predstereo_regs #(
   reg [22:0] conf_node_q [0:30];
   reg [7:0]  conf_leaf_q [0:31];
 
-  reg        enable_q, irq_enable_q, soft_reset_q;
+  reg        enable_q, irq_enable_q;
   // soft_reset_q resets every register here; the top's stream gating has
   // its own copy, or that wide net would sit in front of its gating logic.
-  (* keep *) reg soft_reset_out_q;
+  wire       soft_reset_q, soft_reset_out_q;
   reg        ready_q, proto_q, overflow_q;
   reg [7:0]  conf_min_q;
   reg [31:0] frame_count_q;
@@ -133,16 +133,22 @@ module predstereo_regs #(
   assign soft_reset_next = !rst && ctrl_write && pwdata[2];
   assign enable_next     = rst ? 1'b1 : ctrl_write ? pwdata[0] : enable_q;
 
+  // soft_reset_next is 0 in a reset, so the copies clear with it.
+  predstereo_copies #(
+      .WIDTH (1),
+      .COPIES(2)
+  ) u_soft_reset (
+      .clk(clk),
+      .d  (soft_reset_next),
+      .q  ({soft_reset_out_q, soft_reset_q})
+  );
+
   always @(posedge clk) begin
     if (rst) begin
       enable_q         <= 1'b1;
       irq_enable_q     <= 1'b0;
-      soft_reset_q     <= 1'b0;
-      soft_reset_out_q <= 1'b0;
       conf_min_q       <= 8'd50;
     end else begin
-      soft_reset_q     <= soft_reset_next;
-      soft_reset_out_q <= soft_reset_next;
       enable_q         <= enable_next;
       if (ctrl_write) irq_enable_q <= pwdata[1];
       if (write && in_regs && word == WORD_CONF_MIN) conf_min_q <= pwdata[7:0];
