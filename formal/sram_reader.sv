@@ -55,8 +55,9 @@ module sram_reader_check #(
   wire [511:0] rdata_r = due_q[READ_LATENCY-1] ? {{(512-AW){1'b0}}, due_r_q[READ_LATENCY-1]} : garbage_r;
 
   predstereo_sram_reader #(
-      .ADDR_WIDTH  (AW),
-      .READ_LATENCY(READ_LATENCY)
+      .ADDR_WIDTH   (AW),
+      .READ_LATENCY (READ_LATENCY),
+      .FANOUT_COPIES(1)
   ) dut (
       .clk          (clk),
       .rst          (rst),
@@ -83,9 +84,13 @@ module sram_reader_check #(
   wire [1:0]    probe_held;         // dut.held_q
   wire [AW-1:0] probe_to_issue;     // dut.to_issue_q
   wire          probe_head;         // dut.head_q
-  wire          probe_tail;         // dut.tail_q
-  wire [1024:0] probe_skid0;        // dut.skid_q[0]
-  wire [1024:0] probe_skid1;        // dut.skid_q[1] (READ_LATENCY 2)
+  wire [1024:0] probe_skid0;        // dut.skid_0
+  wire [1024:0] probe_skid1;        // dut.skid_1 (READ_LATENCY 2)
+  wire          probe_more;         // dut.more_q
+  wire          probe_one;          // dut.one_q
+  wire          probe_room;         // dut.room_q
+  wire          probe_valid;        // dut.valid_q
+  wire [3:0]    probe_steer;        // dut.steer (FANOUT_COPIES 1): take_0, take_1, from_buffer, from_1
   wire [READ_LATENCY-1:0] probe_landing_raw;  // dut.landing_q
   wire [READ_LATENCY-1:0] probe_last_raw;     // dut.last_q
   wire [1:0]    probe_landing = {{(2-READ_LATENCY){1'b0}}, probe_landing_raw};
@@ -145,14 +150,13 @@ module sram_reader_check #(
       if (active_q) assert (probe_to_issue == lines_q - issued_q[AW-1:0] && handed_q <= lines_q);
       if (!active_q) assert (probe_outstanding == 0 && probe_to_issue == 0);
       if (READ_LATENCY == 1) begin
-        assert (probe_landing[1] == 1'b0 && !probe_head && !probe_tail);
+        assert (probe_landing[1] == 1'b0 && !probe_head);
         if (probe_held != 0) assert (probe_skid0 == {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
                                                      {(512-AW){1'b0}}, base_l_q + line_in});
         if (probe_landing[0]) assert (probe_last[0] == (landing_index + 1'b1 == lines_q) && due_q[0]
                                       && due_l_q[0] == base_l_q + landing_index[AW-1:0]
                                       && due_r_q[0] == base_r_q + landing_index[AW-1:0]);
       end else begin
-        assert (probe_tail == (probe_head ^ (probe_held == 2'd1)));
         if (probe_held != 0) assert ((probe_head ? probe_skid1 : probe_skid0) ==
                                      {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
                                       {(512-AW){1'b0}}, base_l_q + line_in});
@@ -166,6 +170,18 @@ module sram_reader_check #(
         if (probe_landing[0]) assert (probe_last[0] == (landing_index + probe_landing[1] + 1'b1 == lines_q) && due_q[0]
                                       && due_l_q[0] == base_l_q + landing_index[AW-1:0] + probe_landing[1]
                                       && due_r_q[0] == base_r_q + landing_index[AW-1:0] + probe_landing[1]);
+      end
+      // The reader's precomputed flags and its buffer's steering registers.
+      assert (probe_more == (probe_to_issue != 0) && probe_one == (probe_to_issue == 1));
+      assert (probe_room == (probe_outstanding < READ_LATENCY));
+      assert (probe_valid == (probe_held != 0 || probe_landing[READ_LATENCY-1]));
+      assert (probe_steer[1] == (probe_held != 0));  // from_buffer
+      if (READ_LATENCY == 1) begin
+        assert (probe_steer[3] == (probe_held == 0) && probe_steer[2] && !probe_steer[0]);
+      end else begin
+        assert (probe_steer[0] == probe_head);
+        assert (probe_steer[3] == !(probe_held == 2 || (probe_held == 1 && !probe_head)));
+        assert (probe_steer[2] == !(probe_held == 2 || (probe_held == 1 && probe_head)));
       end
       // While a frame runs, the SRAM answers exactly the reads the reader waits for.
       if (READ_LATENCY == 1 && active_q) assert (due_q[0] == probe_landing[0]);

@@ -20,7 +20,8 @@
 
 module predstereo_sram_reader #(
     parameter integer ADDR_WIDTH   = 20,  // line address bits: 20 holds the largest legal frame (2^24 - 1 pixels, 798,916 lines)
-    parameter integer READ_LATENCY = 1    // clocks from a read enable to its rdata: 1 or 2
+    parameter integer READ_LATENCY = 1,   // clocks from a read enable to its rdata: 1 or 2
+    parameter integer FANOUT_COPIES = 8   // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
 ) (
     input  wire                  clk,
     input  wire                  rst,
@@ -53,30 +54,46 @@ module predstereo_sram_reader #(
     if (READ_LATENCY < 1 || READ_LATENCY > 2) begin : g_bad_latency
       predstereo_parameter_error_READ_LATENCY_must_be_1_or_2 u_error ();
     end
-    if (ADDR_WIDTH < 1 || ADDR_WIDTH > 32) begin : g_bad_addr_width
-      predstereo_parameter_error_ADDR_WIDTH_must_be_1_to_32 u_error ();
+    if (FANOUT_COPIES < 1 || FANOUT_COPIES > 64) begin : g_bad_copies
+      predstereo_parameter_error_FANOUT_COPIES_must_be_1_to_64 u_error ();
+    end
+    if (ADDR_WIDTH < 2 || ADDR_WIDTH > 32) begin : g_bad_addr_width  // 2: to_issue_q is compared with 2
+      predstereo_parameter_error_ADDR_WIDTH_must_be_2_to_32 u_error ();
     end
   endgenerate
 
   reg                  busy_q;
-  reg [ADDR_WIDTH-1:0] to_issue_q;   // lines of the frame not yet read
+  reg [ADDR_WIDTH-1:0] to_issue_q;     // lines of the frame not yet read
+  reg                  more_q;         // to_issue_q != 0
+  reg                  one_q;          // to_issue_q == 1: the next read is the frame's last
   reg [ADDR_WIDTH-1:0] addr_l_q, addr_r_q;
   reg [1:0]            outstanding_q;  // reads issued and not yet handed on, 0..READ_LATENCY
+  reg                  room_q;         // outstanding_q < READ_LATENCY
   reg [1:0]            held_q;         // lines in the skid buffer, 0..DEPTH
 
-  // --------------------------------------------------------------- output
   // Each read carries its tlast beside it through the SRAM's latency.
   reg [READ_LATENCY-1:0] landing_q;  // [READ_LATENCY-1]: rdata holds a read of this frame now
   reg [READ_LATENCY-1:0] last_q;
 
-  reg  [BEAT_BITS:0] skid_q [0:DEPTH-1];  // {tlast, beat}
-  reg                head_q, tail_q;      // skid buffer pointers (DEPTH <= 2)
-  wire               landing  = landing_q[READ_LATENCY-1];
-  wire [BEAT_BITS:0] landed   = {last_q[READ_LATENCY-1], sram_r_rdata, sram_l_rdata};
-  wire               held_any = (held_q != 2'd0);
-  wire [BEAT_BITS:0] out_word = held_any ? skid_q[head_q] : landed;
+  // --------------------------------------------------------------- output
+  // The skid entries and the output multiplexer are 1,025 bits wide. What
+  // steers them (which entries take the landing line, whether the output
+  // is the buffer's head or the SRAM's data, and which entry is the head)
+  // are registers, computed a clock ahead from the buffer's next state, in
+  // FANOUT_COPIES copies, each for a slice of the bits: no logic and no
+  // single flop drives all 1,025.
+  reg                     head_q;              // the older entry, when two are held (DEPTH 2)
+  wire                    landing  = landing_q[READ_LATENCY-1];
+  wire [BEAT_BITS:0]      landed   = {last_q[READ_LATENCY-1], sram_r_rdata, sram_l_rdata};
+  wire                    held_any = (held_q != 2'd0);
+  wire [FANOUT_COPIES-1:0] take_0, take_1;     // entry 0 / 1 is free: it takes the line on rdata
+  wire [FANOUT_COPIES-1:0] from_buffer, from_1;  // the output is the buffer's head; the head is entry 1
+  wire [BEAT_BITS:0]      out_word;
 
-  assign m_axis_tvalid = held_any || landing;
+  // tvalid is held_any || landing, kept as a register of its own so that
+  // pop, and so issue, is one LUT from registers and the sink's tready.
+  reg  valid_q;
+  assign m_axis_tvalid = valid_q;
   assign m_axis_tdata  = out_word[BEAT_BITS-1:0];
   assign m_axis_tlast  = out_word[BEAT_BITS];
 
@@ -84,33 +101,96 @@ module predstereo_sram_reader #(
   // A landing line bypasses the buffer only when it is the one on the output.
   wire push = landing && !(!held_any && m_axis_tready);
 
+  // The buffer's next state, for the steering registers.
+  wire [1:0] held_next = held_q + {1'b0, push} - {1'b0, pop && held_any};
+  wire       head_next = (DEPTH == 2) && (head_q ^ (pop && held_any));
+  wire       busy_0    = (DEPTH == 1) ? (held_next != 2'd0) : (held_next == 2'd2 || (held_next == 2'd1 && !head_next));
+  wire       busy_1    = (DEPTH == 2) && (held_next == 2'd2 || (held_next == 2'd1 && head_next));
+
+  predstereo_copies #(
+      .WIDTH (4),
+      .COPIES(FANOUT_COPIES)
+  ) u_steer (
+      .clk(clk),
+      .d  ({rst || !busy_0, rst || !busy_1, !rst && (held_next != 2'd0), !rst && head_next}),
+      .q  (steer)
+  );
+  wire [4*FANOUT_COPIES-1:0] steer;
+
+  // The two entries as words, built from the slices: nothing here reads
+  // them, the proof does (formal/sram_reader.sby probes them).
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire [BEAT_BITS:0] skid_0, skid_1;
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  genvar c;
+  generate
+    for (c = 0; c < FANOUT_COPIES; c = c + 1) begin : g_slice
+      localparam integer LO = c * (BEAT_BITS + 1) / FANOUT_COPIES;
+      localparam integer HI = (c + 1) * (BEAT_BITS + 1) / FANOUT_COPIES - 1;
+      reg [HI-LO:0] entry_0_q;
+      assign {take_0[c], take_1[c], from_buffer[c], from_1[c]} = steer[4*c +: 4];
+      always @(posedge clk) begin
+        if (take_0[c]) entry_0_q <= landed[HI:LO];
+      end
+      assign skid_0[HI:LO] = entry_0_q;
+      if (DEPTH == 2) begin : g_second
+        reg [HI-LO:0] entry_1_q;
+        always @(posedge clk) begin
+          if (take_1[c]) entry_1_q <= landed[HI:LO];
+        end
+        assign skid_1[HI:LO]   = entry_1_q;
+        assign out_word[HI:LO] = !from_buffer[c] ? landed[HI:LO] : from_1[c] ? entry_1_q : entry_0_q;
+      end else begin : g_one
+        // One entry: the second one's steering bits go unused.
+        /* verilator lint_off UNUSEDSIGNAL */
+        wire unused_steering = take_1[c] ^ from_1[c];
+        /* verilator lint_on UNUSEDSIGNAL */
+        assign skid_1[HI:LO]   = {(HI-LO+1){1'b0}};
+        assign out_word[HI:LO] = from_buffer[c] ? entry_0_q : landed[HI:LO];
+      end
+    end
+  endgenerate
+
   // ---------------------------------------------------------------- reads
-  wire room  = (outstanding_q < MAX_OUT) || pop;
-  wire issue = busy_q && (to_issue_q != {ADDR_WIDTH{1'b0}}) && room;
-  wire issue_last = (to_issue_q == {{(ADDR_WIDTH-1){1'b0}}, 1'b1});
+  // issue is one LUT from registers (more_q, room_q, valid_q) and the sink's
+  // tready, and what follows it is registers' enables.
+  wire issue = more_q && (room_q || pop);
+  wire [1:0] outstanding_next = outstanding_q + {1'b0, issue} - {1'b0, pop};
+  wire landing_next = (READ_LATENCY == 1) ? issue : landing_q[0];
 
   wire accept = start && !busy_q;
 
   always @(posedge clk) begin
     if (rst) begin
       busy_q        <= 1'b0;
+      more_q        <= 1'b0;
+      one_q         <= 1'b0;
       to_issue_q    <= {ADDR_WIDTH{1'b0}};
       outstanding_q <= 2'd0;
+      room_q        <= 1'b1;
       held_q        <= 2'd0;
       head_q        <= 1'b0;
-      tail_q        <= 1'b0;
+      valid_q       <= 1'b0;
     end else begin
       if (accept) begin
         busy_q     <= (lines != {ADDR_WIDTH{1'b0}});
+        more_q     <= (lines != {ADDR_WIDTH{1'b0}});
+        one_q      <= (lines == {{(ADDR_WIDTH-1){1'b0}}, 1'b1});
         to_issue_q <= lines;
       end else begin
         if (pop && m_axis_tlast) busy_q <= 1'b0;
-        if (issue) to_issue_q <= to_issue_q - 1'b1;
+        if (issue) begin
+          more_q     <= !one_q;
+          one_q      <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
+          to_issue_q <= to_issue_q - 1'b1;
+        end
       end
-      outstanding_q <= outstanding_q + {1'b0, issue} - {1'b0, pop};
-      held_q        <= held_q + {1'b0, push} - {1'b0, pop && held_any};
-      if (push) tail_q <= (DEPTH == 1) ? 1'b0 : !tail_q;
-      if (pop && held_any) head_q <= (DEPTH == 1) ? 1'b0 : !head_q;
+      outstanding_q <= outstanding_next;
+      room_q        <= (outstanding_next < MAX_OUT);
+      held_q        <= held_next;
+      head_q        <= head_next;
+      valid_q       <= (held_next != 2'd0) || landing_next;
     end
   end
 
@@ -122,7 +202,6 @@ module predstereo_sram_reader #(
       addr_l_q <= addr_l_q + 1'b1;
       addr_r_q <= addr_r_q + 1'b1;
     end
-    if (push) skid_q[tail_q] <= landed;
   end
 
   // The read's valid and tlast bits, shifted through the SRAM's latency.
@@ -130,12 +209,12 @@ module predstereo_sram_reader #(
     if (READ_LATENCY == 1) begin : g_latency_1
       always @(posedge clk) begin
         landing_q <= rst ? 1'b0 : issue;
-        last_q    <= issue_last;
+        last_q    <= one_q;
       end
     end else begin : g_latency_2
       always @(posedge clk) begin
         landing_q <= rst ? 2'b00 : {landing_q[0], issue};
-        last_q    <= {last_q[0], issue_last};
+        last_q    <= {last_q[0], one_q};
       end
     end
   endgenerate

@@ -19,7 +19,8 @@ BAD = [
     ("predstereo_datapath", "PIXEL_WIDTH", "40", "PIXEL_WIDTH_must_be_6_to_32"),
     ("predstereo_top", "TREE_PIPE", "0", "TREE_PIPE_must_register_a_level_in_AREA"),
     ("predstereo_sram_top", "READ_LATENCY", "3", "READ_LATENCY_must_be_1_or_2"),
-    ("predstereo_sram_top", "ADDR_WIDTH", "33", "ADDR_WIDTH_must_be_1_to_32"),
+    ("predstereo_sram_top", "ADDR_WIDTH", "33", "ADDR_WIDTH_must_be_2_to_32"),
+    ("predstereo_sram_reader", "FANOUT_COPIES", "0", "FANOUT_COPIES_must_be_1_to_64"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),

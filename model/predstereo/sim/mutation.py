@@ -379,8 +379,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "reader_room",
         "predstereo_sram_reader.v",
-        "wire room  = (outstanding_q < MAX_OUT) || pop;",
-        "wire room  = (outstanding_q <= MAX_OUT) || pop;",
+        "room_q        <= (outstanding_next < MAX_OUT);",
+        "room_q        <= (outstanding_next <= MAX_OUT);",
         "off by one: a read issued with no place for its line under back-pressure",
     ),
     Mutant(
@@ -394,7 +394,7 @@ MUTANTS: tuple[Mutant, ...] = (
         "reader_busy_early",
         "predstereo_sram_reader.v",
         "if (pop && m_axis_tlast) busy_q <= 1'b0;",
-        "if (issue && issue_last) busy_q <= 1'b0;",
+        "if (issue && one_q) busy_q <= 1'b0;",
         "busy falls when the last read is issued, before its line is handed on",
     ),
     Mutant(
