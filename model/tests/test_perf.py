@@ -114,3 +114,15 @@ def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
     row = frame_clocks(64, 48, "verilator")
     assert row["beats"] == -(-64 * 48 // 21) == row["stream_clocks"], "one beat per clock"
     assert row["clocks"] == row["bound"] and 0 < row["latency"] <= 512
+
+
+def test_bench_clocks_through_the_sram_front_end() -> None:
+    """make bench's SRAM rows: the frame's clocks from the reader's start are the stream's from the first
+    beat plus READ_LATENCY + 1 (SPEC 7's reader; the goal is at most READ_LATENCY + 2)."""
+    from predstereo.perf.bench import frame_clocks
+
+    stream = frame_clocks(64, 48, "verilator")
+    for latency in (1, 2):
+        row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
+        assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
+        assert row["clocks"] == stream["clocks"] + latency + 1

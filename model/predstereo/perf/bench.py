@@ -34,7 +34,9 @@ def random_pair(width: int, height: int, seed: int) -> tuple[np.ndarray, np.ndar
     return left, right
 
 
-SRAM_LATENCIES = (1, 2)
+# Through the SRAM front end: every size at read latency 1, three at read latency 2 (the
+# clocks differ by one a frame; the Python SRAM model makes these the slowest runs).
+SRAM_RUNS = {1: SIZES, 2: ((320, 240), (1242, 375), (1920, 1080))}
 
 
 def frame_clocks(width: int, height: int, sim: str, profile: str = "SPEED", front: str = "stream",
@@ -97,8 +99,8 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
         row = frame_clocks(width, height, "verilator", "AREA")
         area_rows[f"{width}x{height}"] = {k: row[k] for k in ("beats", "stream_clocks", "latency", "clocks", "bound")}
     sram_rows: dict = {}
-    for latency in SRAM_LATENCIES:
-        for width, height in sizes:
+    for latency, sram_sizes in SRAM_RUNS.items():
+        for width, height in (size for size in sram_sizes if size in sizes):
             name = f"{width}x{height}"
             print(f"simulating {name} through the SRAM front end, READ_LATENCY {latency} ...", file=sys.stderr, flush=True)
             row = frame_clocks(width, height, "verilator", "SPEED", "sram", latency)
