@@ -122,7 +122,7 @@ def test_bench_clocks_through_the_sram_front_end() -> None:
     from predstereo.perf.bench import frame_clocks
 
     stream = frame_clocks(64, 48, "verilator")
-    for latency in (1, 2):
-        row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
-        assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
-        assert row["clocks"] == stream["clocks"] + latency + 1
+    latency = 2  # the build test_cli's SRAM run makes too
+    row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
+    assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
+    assert row["clocks"] == stream["clocks"] + latency + 1
