@@ -69,6 +69,11 @@ EXPLAINED: tuple[tuple[str, str, str], ...] = (
      "trained or stump trees, not every value in every slot"),
     ("toggle", r"paddr|pwdata|prdata|pslverr|enable_next",
      "address and data bits the map never uses (it ends at 0x2FC, and most fields are narrower than 32 bits)"),
+    ("toggle", r"predstereo_sram_(reader|regs|top).v .*(lines|to_issue_q|addr|base)",
+     "SRAM frame lengths and addresses beyond the benches' (up to 300 lines in ADDR_WIDTH 10, 12 or 20 bits): the "
+     "counters' and registers' upper bits"),
+    ("toggle", r"predstereo_sram_reader.v .*(skid_1|take_1|from_1|steer)",
+     "a READ_LATENCY 1 build has one skid entry: the second entry's word reads 0 and its steering bits are constant"),
     ("toggle", r"predstereo_top.v (overflow|overflow_q)$",
      "a frame of more than 2^24 pixels at the top (800,000 beats); the 10-bit overflow bench covers the flag's path"),
 )
