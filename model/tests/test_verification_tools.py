@@ -61,7 +61,8 @@ def test_coverage_of_one_bench(tmp_path: Path):
     coverage.merge(tmp_path / "data", tmp_path / "merged.dat", tmp_path / "cov.info")
     assert "SF:" in (tmp_path / "cov.info").read_text()
     summary = coverage.summarize(coverage.read_points(tmp_path / "merged.dat"))
-    assert set(summary.per_file) == {"rtl/predstereo_regs.v"}, "only the bench's own module was built"
+    # the bench's module and the one primitive it instantiates (its soft-reset copies)
+    assert set(summary.per_file) == {"rtl/predstereo_regs.v", "rtl/predstereo_copies.v"}, "only the bench's own modules"
     tallies = summary.per_file["rtl/predstereo_regs.v"]
     assert tallies["line"].points > 0 and tallies["toggle"].points > 0
     assert tallies["line"].pct == 100.0, [h for h in summary.holes if h.kind == "line"]

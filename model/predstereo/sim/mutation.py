@@ -17,6 +17,7 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -469,13 +470,23 @@ def run_benches(rtl: Path, benches: Sequence[str], log: Path) -> str | None:
         # A folder runs its Verilator tests; a test id runs as it is (slow ones included).
         selector = [] if "::" in bench else ["-k", "verilator"]
         command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *selector, bench]
-        try:
-            done = subprocess.run(command, cwd=REPO_ROOT, env=env, capture_output=True, text=True, timeout=BENCH_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            # The benches' own simulated-time limits fail a hang well before this.
-            with log.open("a") as out:
-                out.write(f"==== {bench}: no verdict in {BENCH_TIMEOUT_S} s\n")
-            return f"{bench} (hung)"
+        # Its own session, so that a hang is killed with the simulator pytest started, not pytest alone
+        # (an orphaned simulator would run on and take a core from every run after it).
+        with subprocess.Popen(command, cwd=REPO_ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              start_new_session=True) as process:
+            try:
+                stdout, stderr = process.communicate(timeout=BENCH_TIMEOUT_S)
+            except subprocess.TimeoutExpired:
+                # The benches' own simulated-time limits fail a hang well before this.
+                os.killpg(process.pid, signal.SIGKILL)
+                process.communicate()
+                with log.open("a") as out:
+                    out.write(f"==== {bench}: no verdict in {BENCH_TIMEOUT_S} s\n")
+                return f"{bench} (hung)"
+            except BaseException:  # Ctrl-C or a kill of this run: take the bench's session with it
+                os.killpg(process.pid, signal.SIGKILL)
+                raise
+        done = subprocess.CompletedProcess(command, process.returncode, stdout, stderr)
         with log.open("a") as out:
             out.write(f"==== {bench}: exit {done.returncode}\n{done.stdout[-6000:]}\n{done.stderr[-3000:]}\n")
         if done.returncode not in (0, 5):  # 5: nothing collected (not a kill)
