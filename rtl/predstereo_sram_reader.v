@@ -101,40 +101,18 @@ module predstereo_sram_reader #(
   // A landing line bypasses the buffer only when it is the one on the output.
   wire push = landing && !(!held_any && m_axis_tready);
 
-  // The buffer's next state.
+  // The buffer's next state, for the steering registers.
   wire [1:0] held_next = held_q + {1'b0, push} - {1'b0, pop && held_any};
   wire       head_next = (DEPTH == 2) && (head_q ^ (pop && held_any));
-
-  // The steering registers' next state, worked out from registers for
-  // either value of the sink's tready, so that tready, which arrives last
-  // (through the sink's own logic), passes one multiplexer on its way to
-  // each copy. Through the buffer arithmetic it came to 6.3-7.1 ns on the
-  // ECP5 (docs/TIMING.md).
-  wire [3:0] steer_if_ready, steer_if_stall;
-  genvar r;
-  generate
-    for (r = 0; r < 2; r = r + 1) begin : g_if_tready
-      wire       pops      = valid_q && (r == 1) && held_any;
-      wire       pushes    = landing && !(!held_any && (r == 1));
-      wire [1:0] held_then = held_q + {1'b0, pushes} - {1'b0, pops};
-      wire       head_then = (DEPTH == 2) && (head_q ^ pops);
-      wire       busy_0    = (DEPTH == 1) ? (held_then != 2'd0) : (held_then == 2'd2 || (held_then == 2'd1 && !head_then));
-      wire       busy_1    = (DEPTH == 2) && (held_then == 2'd2 || (held_then == 2'd1 && head_then));
-      wire [3:0] steering  = {rst || !busy_0, rst || !busy_1, !rst && (held_then != 2'd0), !rst && head_then};
-      if (r == 1) begin : g_ready
-        assign steer_if_ready = steering;
-      end else begin : g_stall
-        assign steer_if_stall = steering;
-      end
-    end
-  endgenerate
+  wire       busy_0    = (DEPTH == 1) ? (held_next != 2'd0) : (held_next == 2'd2 || (held_next == 2'd1 && !head_next));
+  wire       busy_1    = (DEPTH == 2) && (held_next == 2'd2 || (held_next == 2'd1 && head_next));
 
   predstereo_copies #(
       .WIDTH (4),
       .COPIES(FANOUT_COPIES)
   ) u_steer (
       .clk(clk),
-      .d  (m_axis_tready ? steer_if_ready : steer_if_stall),
+      .d  ({rst || !busy_0, rst || !busy_1, !rst && (held_next != 2'd0), !rst && head_next}),
       .q  (steer)
   );
   wire [4*FANOUT_COPIES-1:0] steer;

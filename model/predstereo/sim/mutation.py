@@ -399,13 +399,6 @@ MUTANTS: tuple[Mutant, ...] = (
         "busy falls when the last read is issued, before its line is handed on",
     ),
     Mutant(
-        "reader_steer_stall",
-        "predstereo_sram_reader.v",
-        "wire       pushes    = landing && !(!held_any && (r == 1));",
-        "wire       pushes    = landing && (r == 1);",
-        "the skid steering worked out ahead gets the landing line's push wrong for either value of tready",
-    ),
-    Mutant(
         "reader_restart",
         "predstereo_sram_reader.v",
         "wire accept = start && !busy_q;",
