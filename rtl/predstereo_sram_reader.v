@@ -101,19 +101,44 @@ module predstereo_sram_reader #(
   // A landing line bypasses the buffer only when it is the one on the output.
   wire push = landing && !(!held_any && m_axis_tready);
 
-  // The buffer's next state, for the steering registers.
+  // The buffer's next state.
   wire [1:0] held_next = held_q + {1'b0, push} - {1'b0, pop && held_any};
   wire       head_next = (DEPTH == 2) && (head_q ^ (pop && held_any));
-  wire       busy_0    = (DEPTH == 1) ? (held_next != 2'd0) : (held_next == 2'd2 || (held_next == 2'd1 && !head_next));
-  wire       busy_1    = (DEPTH == 2) && (held_next == 2'd2 || (held_next == 2'd1 && head_next));
 
+  // The steering is registered for either value of the sink's tready, in
+  // copies beside a registered copy of tready itself, and each slice picks
+  // between the two in the next clock. So the sink's tready, which comes
+  // from beside the datapath while the copies sit by the 1,025-bit slices,
+  // ends its route at flops' D inputs with no logic after it; through the
+  // buffer arithmetic that route was the wrapped block's critical path
+  // (docs/TIMING.md).
+  wire [3:0] steer_if_ready, steer_if_stall;
+  genvar r;
+  generate
+    for (r = 0; r < 2; r = r + 1) begin : g_if_tready
+      wire       pops      = valid_q && (r == 1) && held_any;
+      wire       pushes    = landing && !(!held_any && (r == 1));
+      wire [1:0] held_then = held_q + {1'b0, pushes} - {1'b0, pops};
+      wire       head_then = (DEPTH == 2) && (head_q ^ pops);
+      wire       busy_0    = (DEPTH == 1) ? (held_then != 2'd0) : (held_then == 2'd2 || (held_then == 2'd1 && !head_then));
+      wire       busy_1    = (DEPTH == 2) && (held_then == 2'd2 || (held_then == 2'd1 && head_then));
+      wire [3:0] steering  = {rst || !busy_0, rst || !busy_1, !rst && (held_then != 2'd0), !rst && head_then};
+      if (r == 1) begin : g_ready
+        assign steer_if_ready = steering;
+      end else begin : g_stall
+        assign steer_if_stall = steering;
+      end
+    end
+  endgenerate
+
+  wire [9*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
   predstereo_copies #(
-      .WIDTH (4),
+      .WIDTH (9),
       .COPIES(FANOUT_COPIES)
   ) u_steer (
       .clk(clk),
-      .d  ({rst || !busy_0, rst || !busy_1, !rst && (held_next != 2'd0), !rst && head_next}),
-      .q  (steer)
+      .d  ({m_axis_tready, steer_if_ready, steer_if_stall}),
+      .q  (steer_choices)
   );
   wire [4*FANOUT_COPIES-1:0] steer;
 
@@ -129,6 +154,8 @@ module predstereo_sram_reader #(
       localparam integer LO = c * (BEAT_BITS + 1) / FANOUT_COPIES;
       localparam integer HI = (c + 1) * (BEAT_BITS + 1) / FANOUT_COPIES - 1;
       reg [HI-LO:0] entry_0_q;
+      wire [8:0] choices = steer_choices[9*c +: 9];
+      assign steer[4*c +: 4] = choices[8] ? choices[7:4] : choices[3:0];
       assign {take_0[c], take_1[c], from_buffer[c], from_1[c]} = steer[4*c +: 4];
       always @(posedge clk) begin
         if (take_0[c]) entry_0_q <= landed[HI:LO];

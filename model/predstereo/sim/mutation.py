@@ -399,6 +399,20 @@ MUTANTS: tuple[Mutant, ...] = (
         "busy falls when the last read is issued, before its line is handed on",
     ),
     Mutant(
+        "reader_steer_choice",
+        "predstereo_sram_reader.v",
+        "assign steer[4*c +: 4] = choices[8] ? choices[7:4] : choices[3:0];",
+        "assign steer[4*c +: 4] = choices[7:4];",
+        "the skid steering takes the ready case whatever tready was",
+    ),
+    Mutant(
+        "reader_steer_stall",
+        "predstereo_sram_reader.v",
+        "wire       pushes    = landing && !(!held_any && (r == 1));",
+        "wire       pushes    = landing && (r == 1);",
+        "the skid steering worked out ahead gets the landing line's push wrong for either value of tready",
+    ),
+    Mutant(
         "reader_restart",
         "predstereo_sram_reader.v",
         "wire accept = start && !busy_q;",
