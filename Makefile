@@ -10,6 +10,8 @@ SIM      ?= verilator
 PROFILE  ?= SPEED
 # How the frame reaches the block in make sim: stream (predstereo_top) or sram (predstereo_sram_top's SRAM reader).
 FRONT    ?= stream
+# The SRAM's read latency for make sim FRONT=sram: 1 or 2 (empty: the CLI's default, 1).
+READ_LATENCY ?=
 LEFT     ?=
 RIGHT    ?=
 PYTEST_ARGS ?=
@@ -108,7 +110,7 @@ report: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo evaluate --table data/default.csv --out reports
 
 sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
-	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) --front $(FRONT) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
+	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) --front $(FRONT) $(if $(READ_LATENCY),--read-latency $(READ_LATENCY)) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
 
 test: $(STAMP) check-icarus
 	$(VENV_ENV) $(PY) -m pytest -m "not slow" -n $(TEST_JOBS) --dist worksteal --durations=25 $(PYTEST_ARGS)
