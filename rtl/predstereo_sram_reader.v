@@ -98,25 +98,25 @@ module predstereo_sram_reader #(
   assign m_axis_tlast  = out_word[BEAT_BITS];
 
   wire pop  = m_axis_tvalid && m_axis_tready;
-  // A landing line bypasses the buffer only when it is the one on the output.
-  wire push = landing && !(!held_any && m_axis_tready);
 
-  // The buffer's next state.
-  wire [1:0] held_next = held_q + {1'b0, push} - {1'b0, pop && held_any};
-  wire       head_next = (DEPTH == 2) && (head_q ^ (pop && held_any));
-
-  // The steering is registered for either value of the sink's tready, in
-  // copies beside a registered copy of tready itself, and each slice picks
-  // between the two in the next clock. So the sink's tready, which comes
-  // from beside the datapath while the copies sit by the 1,025-bit slices,
-  // ends its route at flops' D inputs with no logic after it; through the
-  // buffer arithmetic that route was the wrapped block's critical path
+  // The buffer's next state, worked out for either value of the sink's
+  // tready; the buffer's own registers take the one tready picks.
+  //
+  // The steering is registered for either value too, in copies beside a
+  // registered copy of tready itself, and each slice picks between the two
+  // in the next clock. So the sink's tready, which comes from beside the
+  // datapath while the copies sit by the 1,025-bit slices, ends its route
+  // at flops' D inputs with no logic after it; through the buffer
+  // arithmetic that route was the wrapped block's critical path
   // (docs/TIMING.md).
+  wire [1:0] held_if_ready, held_if_stall;
+  wire       head_if_ready, head_if_stall;
   wire [3:0] steer_if_ready, steer_if_stall;
   genvar r;
   generate
     for (r = 0; r < 2; r = r + 1) begin : g_if_tready
       wire       pops      = valid_q && (r == 1) && held_any;
+      // A landing line bypasses the buffer only when it is the one on the output.
       wire       pushes    = landing && !(!held_any && (r == 1));
       wire [1:0] held_then = held_q + {1'b0, pushes} - {1'b0, pops};
       wire       head_then = (DEPTH == 2) && (head_q ^ pops);
@@ -124,12 +124,14 @@ module predstereo_sram_reader #(
       wire       busy_1    = (DEPTH == 2) && (held_then == 2'd2 || (held_then == 2'd1 && head_then));
       wire [3:0] steering  = {rst || !busy_0, rst || !busy_1, !rst && (held_then != 2'd0), !rst && head_then};
       if (r == 1) begin : g_ready
-        assign steer_if_ready = steering;
+        assign {held_if_ready, head_if_ready, steer_if_ready} = {held_then, head_then, steering};
       end else begin : g_stall
-        assign steer_if_stall = steering;
+        assign {held_if_stall, head_if_stall, steer_if_stall} = {held_then, head_then, steering};
       end
     end
   endgenerate
+  wire [1:0] held_next = m_axis_tready ? held_if_ready : held_if_stall;
+  wire       head_next = m_axis_tready ? head_if_ready : head_if_stall;
 
   wire [9*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
   predstereo_copies #(

@@ -387,8 +387,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "reader_push",
         "predstereo_sram_reader.v",
-        "wire push = landing && !(!held_any && m_axis_tready);",
-        "wire push = landing && !m_axis_tready;",
+        "wire       pushes    = landing && !(!held_any && (r == 1));",
+        "wire       pushes    = landing && !(r == 1);",
         "a line landing while an older one waits is dropped (read latency 2 only)",
     ),
     Mutant(
