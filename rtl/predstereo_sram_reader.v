@@ -79,9 +79,9 @@ module predstereo_sram_reader #(
   // The skid entries and the output multiplexer are 1,025 bits wide. What
   // steers them (which entries take the landing line, whether the output
   // is the buffer's head or the SRAM's data, and which entry is the head)
-  // are registers, computed a clock ahead from the buffer's next state, in
-  // FANOUT_COPIES copies, each for a slice of the bits: no logic and no
-  // single flop drives all 1,025.
+  // come from registers in FANOUT_COPIES copies, each for a slice of the
+  // bits (the steering for either value of tready and a copy of tready,
+  // below): no logic and no single flop drives all 1,025.
   reg                     head_q;              // the older entry, when two are held (DEPTH 2)
   wire                    landing  = landing_q[READ_LATENCY-1];
   wire [BEAT_BITS:0]      landed   = {last_q[READ_LATENCY-1], sram_r_rdata, sram_l_rdata};
