@@ -7,15 +7,23 @@
 // An SRAM answers READ_LATENCY clocks after its enable and cannot be
 // stalled, so a read is issued only when the beat it returns has a place:
 // `outstanding_q` counts the reads issued and not yet handed on, and never
-// exceeds READ_LATENCY. A line that lands while the sink is ready and no
-// older line waits goes straight to the output; otherwise it goes into a
-// READ_LATENCY-entry skid buffer, which is therefore never full when a line
-// lands. So under back-pressure no read is lost or repeated, and at full
-// speed a line is read every clock with no buffer in its way.
+// exceeds the skid buffer's DEPTH. A line that lands while the sink is
+// ready and no older line waits goes straight to the output; otherwise it
+// goes into the buffer, which is therefore never full when a line lands.
+// So under back-pressure no read is lost or repeated.
+//
+// The read issue is a register, decided a clock ahead on the assumption
+// that the sink takes nothing in the clock it issues: the sink's tready
+// then reaches only flops' D inputs, never the read enables or the address
+// counters. The price is one buffer entry more than the reads in flight
+// (DEPTH = READ_LATENCY + 1), which keeps one line a clock at full speed.
 //
 // The frame's bases and length are taken at `start`; the host may set up
-// the next frame while this one is read. `start` while busy is ignored and
-// reported on `start_ignored` (one clock); `lines` = 0 reads nothing.
+// the next frame while this one is read. The first read goes out two
+// clocks after the start: the clock after it looks at whether the frame
+// has any lines, from registers. `start` while busy is ignored and
+// reported on `start_ignored` (one clock); `lines` = 0 reads nothing and
+// leaves `busy` low.
 `default_nettype none
 
 module predstereo_sram_reader #(
@@ -46,9 +54,13 @@ module predstereo_sram_reader #(
     output wire                  m_axis_tlast
 );
 
-  localparam integer BEAT_BITS = 1024;
-  localparam integer DEPTH     = READ_LATENCY;  // skid entries: one per read that can be in flight
-  localparam [1:0]   MAX_OUT   = READ_LATENCY[1:0];  // reads that may be issued and not yet handed on
+  localparam integer BEAT_BITS  = 1024;
+  localparam integer DEPTH      = READ_LATENCY + 1;         // skid entries: the reads in flight, and one for the clock issue runs ahead
+  localparam integer HEAD_BITS  = (DEPTH > 2) ? 2 : 1;      // bits of the buffer's head index
+  localparam integer STEER_BITS = DEPTH + 1 + HEAD_BITS;    // per copy: each entry takes the landing line, the output is the head, the head
+  localparam integer LAST_INDEX = DEPTH - 1;
+  localparam [HEAD_BITS-1:0] LAST_ENTRY  = LAST_INDEX[HEAD_BITS-1:0];  // the head index wraps after this
+  localparam [1:0]           DEPTH_COUNT = DEPTH[1:0];                 // DEPTH at the counters' width
 
   generate
     if (READ_LATENCY < 1 || READ_LATENCY > 2) begin : g_bad_latency
@@ -62,14 +74,27 @@ module predstereo_sram_reader #(
     end
   endgenerate
 
-  reg                  busy_q;
-  reg [ADDR_WIDTH-1:0] to_issue_q;     // lines of the frame not yet read
-  reg                  more_q;         // to_issue_q != 0
+  // ---------------------------------------------------------------- start
+  // A start is taken in its clock (the counters load the frame's bases and
+  // length); in the next, `taken_q`, the frame's length tests, registered
+  // from `lines` in every clock, say whether there is anything to read.
+  // So the 20-bit zero test ends at a flop instead of running on into the
+  // start logic.
+  reg busy_q;         // a frame with lines is being read: from the clock after taken_q to its last beat
+  reg taken_q;        // a start was taken in the last clock
+  reg lines_any_q;    // `lines` of the last clock was not 0
+  reg lines_one_q;    // `lines` of the last clock was 1
+  wire busy_now = busy_q || (taken_q && lines_any_q);
+  wire accept   = start && !busy_now;
+
+  reg                  more_q;         // to_issue_q != 0 (from the clock after taken_q)
   reg                  one_q;          // to_issue_q == 1: the next read is the frame's last
+  reg [ADDR_WIDTH-1:0] to_issue_q;     // lines of the frame not yet read
   reg [ADDR_WIDTH-1:0] addr_l_q, addr_r_q;
-  reg [1:0]            outstanding_q;  // reads issued and not yet handed on, 0..READ_LATENCY
-  reg                  room_q;         // outstanding_q < READ_LATENCY
+  reg                  issue_q;        // a read goes out in this clock
+  reg [1:0]            outstanding_q;  // reads issued and not yet handed on, 0..DEPTH
   reg [1:0]            held_q;         // lines in the skid buffer, 0..DEPTH
+  reg [HEAD_BITS-1:0]  head_q;         // the entry holding the oldest line
 
   // Each read carries its tlast beside it through the SRAM's latency.
   reg [READ_LATENCY-1:0] landing_q;  // [READ_LATENCY-1]: rdata holds a read of this frame now
@@ -79,75 +104,98 @@ module predstereo_sram_reader #(
   // The skid entries and the output multiplexer are 1,025 bits wide. What
   // steers them (which entries take the landing line, whether the output
   // is the buffer's head or the SRAM's data, and which entry is the head)
-  // come from registers in FANOUT_COPIES copies, each for a slice of the
+  // comes from registers in FANOUT_COPIES copies, each for a slice of the
   // bits (the steering for either value of tready and a copy of tready,
-  // below): no logic and no single flop drives all 1,025.
-  reg                     head_q;              // the older entry, when two are held (DEPTH 2)
+  // below): no logic and no single flop drives all 1,025. A free entry
+  // takes the landing line in every clock, so no entry's enable waits for
+  // tready: the line is kept by the entry becoming busy.
   wire                    landing  = landing_q[READ_LATENCY-1];
   wire [BEAT_BITS:0]      landed   = {last_q[READ_LATENCY-1], sram_r_rdata, sram_l_rdata};
   wire                    held_any = (held_q != 2'd0);
-  wire [FANOUT_COPIES-1:0] take_0, take_1;     // entry 0 / 1 is free: it takes the line on rdata
-  wire [FANOUT_COPIES-1:0] from_buffer, from_1;  // the output is the buffer's head; the head is entry 1
   wire [BEAT_BITS:0]      out_word;
+  wire [BEAT_BITS:0]      out_slices;  // the output as the slices multiplex it
 
-  // tvalid is held_any || landing, kept as a register of its own so that
-  // pop, and so issue, is one LUT from registers and the sink's tready.
+  // tvalid is held_any || landing, kept as a register of its own.
   reg  valid_q;
   assign m_axis_tvalid = valid_q;
   assign m_axis_tdata  = out_word[BEAT_BITS-1:0];
   assign m_axis_tlast  = out_word[BEAT_BITS];
 
-  wire pop  = m_axis_tvalid && m_axis_tready;
+  wire pop = m_axis_tvalid && m_axis_tready;
 
-  // The buffer's next state, worked out for either value of the sink's
-  // tready; the buffer's own registers take the one tready picks.
+  // The next state of the buffer and of the read issue, worked out for
+  // either value of the sink's tready; the registers take the one tready
+  // picks, so tready ends one LUT before their D inputs.
   //
-  // The steering is registered for either value too, in copies beside a
-  // registered copy of tready itself, and each slice picks between the two
-  // in the next clock. So the sink's tready, which comes from beside the
-  // datapath while the copies sit by the 1,025-bit slices, ends its route
-  // at flops' D inputs with no logic after it; through the buffer
-  // arithmetic that route was the wrapped block's critical path
-  // (docs/TIMING.md).
-  wire [1:0] held_if_ready, held_if_stall;
-  wire       head_if_ready, head_if_stall;
-  wire [3:0] steer_if_ready, steer_if_stall;
-  genvar r;
+  // The buffer's steering is registered for either value too, in copies
+  // beside a registered copy of tready itself, and each slice picks
+  // between the two in the next clock. So the sink's tready, which comes
+  // from beside the datapath while the copies sit by the 1,025-bit
+  // slices, ends its route at flops' D inputs with no logic after it.
+  function [1:0] widen_head(input [HEAD_BITS-1:0] head);
+    integer i;
+    begin
+      widen_head = 2'b00;
+      for (i = 0; i < HEAD_BITS; i = i + 1) widen_head[i] = head[i];
+    end
+  endfunction
+
+  wire more_next = taken_q ? lines_any_q : (issue_q ? !one_q : more_q);
+  wire [1:0]            held_if_ready, held_if_stall;
+  wire [HEAD_BITS-1:0]  head_if_ready, head_if_stall;
+  wire                  issue_if_ready, issue_if_stall;
+  wire [1:0]            outstanding_if_ready, outstanding_if_stall;
+  wire [STEER_BITS-1:0] steer_if_ready, steer_if_stall;
+  genvar r, e;
   generate
     for (r = 0; r < 2; r = r + 1) begin : g_if_tready
       wire       pops      = valid_q && (r == 1) && held_any;
       // A landing line bypasses the buffer only when it is the one on the output.
       wire       pushes    = landing && !(!held_any && (r == 1));
       wire [1:0] held_then = held_q + {1'b0, pushes} - {1'b0, pops};
-      wire       head_then = (DEPTH == 2) && (head_q ^ pops);
-      wire       busy_0    = (DEPTH == 1) ? (held_then != 2'd0) : (held_then == 2'd2 || (held_then == 2'd1 && !head_then));
-      wire       busy_1    = (DEPTH == 2) && (held_then == 2'd2 || (held_then == 2'd1 && head_then));
-      wire [3:0] steering  = {rst || !busy_0, rst || !busy_1, !rst && (held_then != 2'd0), !rst && head_then};
+      wire [HEAD_BITS-1:0] head_then = !pops ? head_q : (head_q == LAST_ENTRY) ? {HEAD_BITS{1'b0}} : head_q + 1'b1;
+      wire [1:0] head_wide = widen_head(head_then);
+      wire [1:0] outstanding_then = outstanding_q + {1'b0, issue_q} - {1'b0, valid_q && (r == 1)};
+      // The next clock issues if the frame has lines left and, should the
+      // sink take nothing then, its line still has a place.
+      wire       issue_then = !rst && more_next && (outstanding_then < DEPTH_COUNT);
+      wire [DEPTH-1:0] take_then;  // entry e is free: it takes the landing line
+      for (e = 0; e < DEPTH; e = e + 1) begin : g_entry
+        // Entry e holds the line at position (e - head) of the buffer.
+        localparam [1:0] ENTRY = e;
+        wire [1:0] position = (ENTRY >= head_wide) ? ENTRY - head_wide : ENTRY + DEPTH_COUNT - head_wide;
+        assign take_then[e] = rst || !(position < held_then);
+      end
+      wire [STEER_BITS-1:0] steering = {take_then, !rst && (held_then != 2'd0), rst ? {HEAD_BITS{1'b0}} : head_then};
       if (r == 1) begin : g_ready
         assign {held_if_ready, head_if_ready, steer_if_ready} = {held_then, head_then, steering};
+        assign {issue_if_ready, outstanding_if_ready} = {issue_then, outstanding_then};
       end else begin : g_stall
         assign {held_if_stall, head_if_stall, steer_if_stall} = {held_then, head_then, steering};
+        assign {issue_if_stall, outstanding_if_stall} = {issue_then, outstanding_then};
       end
     end
   endgenerate
-  wire [1:0] held_next = m_axis_tready ? held_if_ready : held_if_stall;
-  wire       head_next = m_axis_tready ? head_if_ready : head_if_stall;
+  wire [1:0]           held_next        = m_axis_tready ? held_if_ready : held_if_stall;
+  wire [HEAD_BITS-1:0] head_next        = m_axis_tready ? head_if_ready : head_if_stall;
+  wire                 issue_next       = m_axis_tready ? issue_if_ready : issue_if_stall;
+  wire [1:0]           outstanding_next = m_axis_tready ? outstanding_if_ready : outstanding_if_stall;
 
-  wire [9*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
+  wire [(2*STEER_BITS+1)*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
   predstereo_copies #(
-      .WIDTH (9),
+      .WIDTH (2 * STEER_BITS + 1),
       .COPIES(FANOUT_COPIES)
   ) u_steer (
       .clk(clk),
       .d  ({m_axis_tready, steer_if_ready, steer_if_stall}),
       .q  (steer_choices)
   );
-  wire [4*FANOUT_COPIES-1:0] steer;
+  wire [STEER_BITS*FANOUT_COPIES-1:0] steer;
 
-  // The two entries as words, built from the slices: nothing here reads
-  // them, the proof does (formal/sram_reader.sby probes them).
+  // The entries as words, built from the slices: nothing here reads them,
+  // the proof does (formal/sram_reader.sby probes them).
   /* verilator lint_off UNUSEDSIGNAL */
-  wire [BEAT_BITS:0] skid_0, skid_1;
+  wire [BEAT_BITS:0] skid_0, skid_1, skid_2;
   /* verilator lint_on UNUSEDSIGNAL */
 
   genvar c;
@@ -155,68 +203,89 @@ module predstereo_sram_reader #(
     for (c = 0; c < FANOUT_COPIES; c = c + 1) begin : g_slice
       localparam integer LO = c * (BEAT_BITS + 1) / FANOUT_COPIES;
       localparam integer HI = (c + 1) * (BEAT_BITS + 1) / FANOUT_COPIES - 1;
-      reg [HI-LO:0] entry_0_q;
-      wire [8:0] choices = steer_choices[9*c +: 9];
-      assign steer[4*c +: 4] = choices[8] ? choices[7:4] : choices[3:0];
-      assign {take_0[c], take_1[c], from_buffer[c], from_1[c]} = steer[4*c +: 4];
-      always @(posedge clk) begin
-        if (take_0[c]) entry_0_q <= landed[HI:LO];
-      end
-      assign skid_0[HI:LO] = entry_0_q;
-      if (DEPTH == 2) begin : g_second
-        reg [HI-LO:0] entry_1_q;
-        always @(posedge clk) begin
-          if (take_1[c]) entry_1_q <= landed[HI:LO];
+      wire [2*STEER_BITS:0] choices = steer_choices[(2*STEER_BITS+1)*c +: 2*STEER_BITS+1];
+      assign steer[STEER_BITS*c +: STEER_BITS] = choices[2*STEER_BITS] ? choices[2*STEER_BITS-1:STEER_BITS] : choices[STEER_BITS-1:0];
+      wire [DEPTH-1:0]     take        = steer[STEER_BITS*c + HEAD_BITS + 1 +: DEPTH];
+      wire                 from_buffer = steer[STEER_BITS*c + HEAD_BITS];
+      wire [HEAD_BITS-1:0] head        = steer[STEER_BITS*c +: HEAD_BITS];
+      wire [HI-LO:0] entry [0:2];
+      for (e = 0; e < 3; e = e + 1) begin : g_entry
+        if (e < DEPTH) begin : g_kept
+          reg [HI-LO:0] entry_q;
+          always @(posedge clk) begin
+            if (take[e]) entry_q <= landed[HI:LO];
+          end
+          assign entry[e] = entry_q;
+        end else begin : g_absent
+          assign entry[e] = {(HI-LO+1){1'b0}};
         end
-        assign skid_1[HI:LO]   = entry_1_q;
-        assign out_word[HI:LO] = !from_buffer[c] ? landed[HI:LO] : from_1[c] ? entry_1_q : entry_0_q;
-      end else begin : g_one
-        // One entry: the second one's steering bits go unused.
-        /* verilator lint_off UNUSEDSIGNAL */
-        wire unused_steering = take_1[c] ^ from_1[c];
-        /* verilator lint_on UNUSEDSIGNAL */
-        assign skid_1[HI:LO]   = {(HI-LO+1){1'b0}};
-        assign out_word[HI:LO] = from_buffer[c] ? entry_0_q : landed[HI:LO];
       end
+      assign skid_0[HI:LO]     = entry[0];
+      assign skid_1[HI:LO]     = entry[1];
+      assign skid_2[HI:LO]     = entry[2];
+      wire [1:0] head_wide = widen_head(head);
+      assign out_slices[HI:LO] = !from_buffer ? landed[HI:LO] : (head_wide == 2'd0) ? entry[0] : (head_wide == 2'd1) ? entry[1] : entry[2];
     end
   endgenerate
 
-  // ---------------------------------------------------------------- reads
-  // issue is one LUT from registers (more_q, room_q, valid_q) and the sink's
-  // tready, and what follows it is registers' enables.
-  wire issue = more_q && (room_q || pop);
-  wire [1:0] outstanding_next = outstanding_q + {1'b0, issue} - {1'b0, pop};
-  wire landing_next = (READ_LATENCY == 1) ? issue : landing_q[0];
+  // The side band (the two status bytes and tlast) is multiplexed apart
+  // from the slices, by a steering register of its own that takes its value
+  // through the tready choice before the register rather than after it. A
+  // sink may decode these bits as they arrive (predstereo_top's line
+  // interface does, a clock ahead of its beat register), so they leave the
+  // reader one multiplexer from registers; the 17 multiplexers are the
+  // register's only load, so it can sit beside them and the sink.
+  localparam integer SIDE_BITS = 17;
+  localparam integer STATUS_L  = BEAT_BITS / 2 - 8;  // lowest bit of the left line's status byte
+  localparam integer STATUS_R  = BEAT_BITS - 8;      // lowest bit of the right line's status byte (tlast above it)
+  reg  [HEAD_BITS:0]   side_steer_q;  // {the output is the buffer's head, the head}
+  always @(posedge clk) begin
+    side_steer_q <= m_axis_tready ? steer_if_ready[HEAD_BITS:0] : steer_if_stall[HEAD_BITS:0];
+  end
+  wire [SIDE_BITS-1:0] side_landed = {landed[BEAT_BITS:STATUS_R], landed[STATUS_L +: 8]};
+  wire [SIDE_BITS-1:0] side_0      = {skid_0[BEAT_BITS:STATUS_R], skid_0[STATUS_L +: 8]};
+  wire [SIDE_BITS-1:0] side_1      = {skid_1[BEAT_BITS:STATUS_R], skid_1[STATUS_L +: 8]};
+  wire [SIDE_BITS-1:0] side_2      = {skid_2[BEAT_BITS:STATUS_R], skid_2[STATUS_L +: 8]};
+  wire [1:0]           side_head   = widen_head(side_steer_q[HEAD_BITS-1:0]);
+  wire [SIDE_BITS-1:0] side_out    = !side_steer_q[HEAD_BITS] ? side_landed :
+                                     (side_head == 2'd0) ? side_0 : (side_head == 2'd1) ? side_1 : side_2;
 
-  wire accept = start && !busy_q;
+  assign out_word = {side_out[SIDE_BITS-1:8], out_slices[STATUS_R-1:STATUS_L+8], side_out[7:0], out_slices[STATUS_L-1:0]};
+  // The slices' own multiplexers for the side band go unused.
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire unused_side_slices = ^{out_slices[BEAT_BITS:STATUS_R], out_slices[STATUS_L +: 8]};
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  // ---------------------------------------------------------------- reads
+  // The landing pipeline: a read issued now lands READ_LATENCY clocks on.
+  wire landing_next = (READ_LATENCY == 1) ? issue_q : landing_q[0];
 
   always @(posedge clk) begin
     if (rst) begin
       busy_q        <= 1'b0;
+      taken_q       <= 1'b0;
       more_q        <= 1'b0;
       one_q         <= 1'b0;
       to_issue_q    <= {ADDR_WIDTH{1'b0}};
+      issue_q       <= 1'b0;
       outstanding_q <= 2'd0;
-      room_q        <= 1'b1;
       held_q        <= 2'd0;
-      head_q        <= 1'b0;
+      head_q        <= {HEAD_BITS{1'b0}};
       valid_q       <= 1'b0;
     end else begin
-      if (accept) begin
-        busy_q     <= (lines != {ADDR_WIDTH{1'b0}});
-        more_q     <= (lines != {ADDR_WIDTH{1'b0}});
-        one_q      <= (lines == {{(ADDR_WIDTH-1){1'b0}}, 1'b1});
-        to_issue_q <= lines;
+      taken_q <= accept;
+      if (taken_q) begin
+        busy_q <= lines_any_q;
+        one_q  <= lines_one_q;
       end else begin
         if (pop && m_axis_tlast) busy_q <= 1'b0;
-        if (issue) begin
-          more_q     <= !one_q;
-          one_q      <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
-          to_issue_q <= to_issue_q - 1'b1;
-        end
+        if (issue_q) one_q <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
       end
+      more_q <= more_next;
+      if (accept)       to_issue_q <= lines;
+      else if (issue_q) to_issue_q <= to_issue_q - 1'b1;
+      issue_q       <= issue_next;
       outstanding_q <= outstanding_next;
-      room_q        <= (outstanding_next < MAX_OUT);
       held_q        <= held_next;
       head_q        <= head_next;
       valid_q       <= (held_next != 2'd0) || landing_next;
@@ -224,10 +293,15 @@ module predstereo_sram_reader #(
   end
 
   always @(posedge clk) begin
+    lines_any_q <= (lines != {ADDR_WIDTH{1'b0}});
+    lines_one_q <= (lines == {{(ADDR_WIDTH-1){1'b0}}, 1'b1});
+  end
+
+  always @(posedge clk) begin
     if (accept) begin
       addr_l_q <= left_base;
       addr_r_q <= right_base;
-    end else if (issue) begin
+    end else if (issue_q) begin
       addr_l_q <= addr_l_q + 1'b1;
       addr_r_q <= addr_r_q + 1'b1;
     end
@@ -237,21 +311,21 @@ module predstereo_sram_reader #(
   generate
     if (READ_LATENCY == 1) begin : g_latency_1
       always @(posedge clk) begin
-        landing_q <= rst ? 1'b0 : issue;
+        landing_q <= rst ? 1'b0 : issue_q;
         last_q    <= one_q;
       end
     end else begin : g_latency_2
       always @(posedge clk) begin
-        landing_q <= rst ? 2'b00 : {landing_q[0], issue};
+        landing_q <= rst ? 2'b00 : {landing_q[0], issue_q};
         last_q    <= {last_q[0], one_q};
       end
     end
   endgenerate
 
-  assign busy          = busy_q;
-  assign start_ignored = start && busy_q;
-  assign sram_l_en     = issue;
-  assign sram_r_en     = issue;
+  assign busy          = busy_now;
+  assign start_ignored = start && busy_now;
+  assign sram_l_en     = issue_q;
+  assign sram_r_en     = issue_q;
   assign sram_l_addr   = addr_l_q;
   assign sram_r_addr   = addr_r_q;
 

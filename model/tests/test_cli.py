@@ -12,6 +12,7 @@ from cli_run import predstereo
 from predstereo.features import pair_features
 from predstereo.imageio import load_rgb
 from predstereo.reference import float_features
+from predstereo.sim.top_build import reader_first_beat
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> Path:
@@ -109,7 +110,7 @@ def test_sim_matches_the_model(pair: tuple, sim: str) -> None:
 @pytest.mark.parametrize(("sim", "latency"), [("verilator", 2), pytest.param("icarus", 1, marks=pytest.mark.slow)])
 def test_sim_through_the_sram_front_end(pair: tuple, sim: str, latency: int) -> None:
     """--front sram: the same result as the stream, read through predstereo_sram_top's SRAM; the frame's
-    clocks from the start are the stream's from the first beat plus READ_LATENCY + 1."""
+    clocks from the start are the stream's from the first beat plus the reader's start to first beat."""
     left_path, right_path, left, right = pair
     done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--sim", sim, "--front", "sram",
                       "--read-latency", str(latency), "--json")
@@ -117,7 +118,7 @@ def test_sim_through_the_sram_front_end(pair: tuple, sim: str, latency: int) -> 
     report = json.loads(done.stdout)
     assert report["match"] is True and report["results_out"] == 1 and report["front"] == "sram"
     assert report["features"] == list(pair_features(left, right).vector())
-    assert report["start_to_result"] == report["cycles"] + latency + 1
+    assert report["start_to_result"] == report["cycles"] + reader_first_beat(latency)
 
 
 def test_predict_uses_the_tree(pair: tuple, tmp_path: Path) -> None:

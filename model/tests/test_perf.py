@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 from predstereo.errors import InputError
+from predstereo.sim.top_build import reader_first_beat
 
 pytest.importorskip("sky130", reason="the synthesis tools are not installed (pip install -e '.[synth]')")
 
@@ -118,11 +119,11 @@ def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
 
 def test_bench_clocks_through_the_sram_front_end() -> None:
     """make bench's SRAM rows: the frame's clocks from the reader's start are the stream's from the first
-    beat plus READ_LATENCY + 1 (SPEC 7's reader; the goal is at most READ_LATENCY + 2)."""
+    beat plus the reader's start to first beat (the goal is at most READ_LATENCY + 2)."""
     from predstereo.perf.bench import frame_clocks
 
     stream = frame_clocks(64, 48, "verilator")
     latency = 2  # the build test_cli's SRAM run makes too
     row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
     assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
-    assert row["clocks"] == stream["clocks"] + latency + 1
+    assert row["clocks"] == stream["clocks"] + reader_first_beat(latency) <= stream["clocks"] + latency + 2

@@ -22,6 +22,7 @@ from predstereo.sim.bench import bench_params, cycle, start_clock_and_reset
 from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.sram import LINE_BITS, SramModel, frame_lines
 from predstereo.sim.stimulus import bench_rng
+from predstereo.sim.top_build import reader_first_beat
 from tb_support import run
 
 MAX_LINES = 300
@@ -171,7 +172,8 @@ class ReaderTB:
             f"{tag}: {outcome.ignored_seen} starts reported ignored, {outcome.ignored_driven} driven while busy"
         if frame.pattern == "always" and frame.lines:
             clocks = [c for c, _, _ in outcome.beats]
-            assert clocks[0] == outcome.start + 1 + self.latency, f"{tag}: first beat {clocks[0] - outcome.start} clocks after start"
+            first_beat = clocks[0] - outcome.start
+            assert first_beat == reader_first_beat(self.latency), f"{tag}: first beat {first_beat} clocks after start"
             assert clocks == list(range(clocks[0], clocks[0] + frame.lines)), f"{tag}: a clock without a beat at full speed"
 
 
@@ -200,18 +202,21 @@ async def starts_while_busy(dut: object) -> None:
     """Extra starts at random clocks while a frame runs, and one in the clock of its last beat:
     each is reported on start_ignored and changes nothing; the frame after is read in full."""
     tb = await start(dut)
+    driven = []
     for index in range(24):
         lines = int(tb.rng.integers(1, 80))
         frame = tb.random_frame(lines, PATTERNS[index % len(PATTERNS)], extra_starts=0.2, start_on_last=index % 2 == 0)
-        outcome = await tb.read_frame(frame)
-        assert outcome.ignored_driven > 0 or lines == 1
+        driven.append((await tb.read_frame(frame)).ignored_driven)
+    # What the stimulus did (read_frame checks each start was reported): every frame with a start in
+    # its last beat's clock had one, and the random ones came on top.
+    assert all(d > 0 for d in driven[::2]) and sum(driven) > len(driven), f"starts driven while busy: {driven}"
 
 
 @cocotb.test(timeout_time=TIMEOUT_MS, timeout_unit="ms")
 async def back_to_back(dut: object) -> None:
     """With the sink always ready and each start in the first clock busy is low, frames follow
-    one another READ_LATENCY + 2 clocks apart (last beat to next first beat), one beat a clock
-    inside each."""
+    one another a clock more apart (last beat to next first beat) than a start takes to its first
+    beat, one beat a clock inside each."""
     tb = await start(dut)
     dut = tb.dut
     previous_last = None
@@ -229,9 +234,10 @@ async def back_to_back(dut: object) -> None:
             beats += await step_clock(tb, None)
         clocks = [c for c, _ in beats]
         assert [d for _, d in beats] == frame.expected, f"{lines} lines: beats differ from the SRAM"
-        assert clocks == list(range(start_clock + 1 + tb.latency, start_clock + 1 + tb.latency + lines))
+        first_beat = start_clock + reader_first_beat(tb.latency)
+        assert clocks == list(range(first_beat, first_beat + lines))
         if previous_last is not None:
-            assert clocks[0] - previous_last == tb.latency + 2, f"gap {clocks[0] - previous_last} clocks between frames"
+            assert clocks[0] - previous_last == reader_first_beat(tb.latency) + 1, f"gap {clocks[0] - previous_last} clocks between frames"
         previous_last = clocks[-1]
 
 

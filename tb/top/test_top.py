@@ -16,7 +16,7 @@ from predstereo.sim.bench import append_summary, bench_params, cycle
 from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
-from predstereo.sim.top_build import sram_top_parameters, top_parameters
+from predstereo.sim.top_build import reader_first_beat, sram_top_parameters, top_parameters
 from predstereo.stream import Stream, pack_pair
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
@@ -220,9 +220,8 @@ class SoftResetTest(TopTest):
 class ThroughputTest(TopTest):
     """Frames longer than the finaliser's run (262+ beats) with a source that never idles: one beat every clock, across frames.
     Through the SRAM front end: one beat every clock inside a frame; between frames, the driver's three APB
-    writes (2 clocks each), its start in the clock after them, and READ_LATENCY + 1 clocks from the start to
-    the first beat (so a start in the first free clock gives the reader's own READ_LATENCY + 2, which
-    tb/sram_reader checks)."""
+    writes (2 clocks each), its start in the clock after them, and the reader's own clocks from a start to
+    its first beat (top_build.reader_first_beat, which tb/sram_reader checks)."""
 
     SRAM_SETUP_CLOCKS = 3 * 2
 
@@ -240,7 +239,7 @@ class ThroughputTest(TopTest):
         for first, end in zip([0, *ends[:-1]], ends, strict=True):
             assert np.all(np.diff(handshakes[first:end]) == 1), "the reader must hand over a beat every clock inside a frame"
         gaps = [int(handshakes[end] - handshakes[end - 1]) for end in ends[:-1]]
-        expected = self.SRAM_SETUP_CLOCKS + int(bench_params()["READ_LATENCY"]) + 1
+        expected = self.SRAM_SETUP_CLOCKS + reader_first_beat(int(bench_params()["READ_LATENCY"]))
         assert gaps == [expected] * len(gaps), f"clocks from a frame's last beat to the next one's first: {gaps}, expected {expected}"
 
 

@@ -39,6 +39,13 @@ SRAM_ADDR_WIDTH = 20
 SRAM_READ_LATENCY = 1
 
 
+def reader_first_beat(read_latency: int) -> int:
+    """Clocks from the reader's start to its first beat (rtl/predstereo_sram_reader.v): the clock after
+    the start looks at the frame's length (taken_q), the next issues the registered first read, and
+    the SRAM answers READ_LATENCY clocks later."""
+    return read_latency + 2
+
+
 def sram_top_parameters(squarer: str = "SERIAL", profile: str = "SPEED", latency: int = SRAM_READ_LATENCY,
                         addr_width: int = SRAM_ADDR_WIDTH) -> dict[str, object]:
     """predstereo_sram_top's parameters: predstereo_top's, and the SRAM's read latency and address width."""
