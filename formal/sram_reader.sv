@@ -80,28 +80,40 @@ module sram_reader_check #(
   );
 
   // Probes of the reader's state (formal/sram_reader.sby connects them after flattening).
+  localparam integer DEPTH      = READ_LATENCY + 1;              // the reader's skid entries
+  localparam integer HEAD_BITS  = (DEPTH > 2) ? 2 : 1;
+  localparam integer STEER_BITS = DEPTH + 1 + HEAD_BITS;
   wire [1:0]    probe_outstanding;  // dut.outstanding_q
   wire [1:0]    probe_held;         // dut.held_q
   wire [AW-1:0] probe_to_issue;     // dut.to_issue_q
-  wire          probe_head;         // dut.head_q
+  wire [HEAD_BITS-1:0] probe_head_raw;  // dut.head_q
   wire [1024:0] probe_skid0;        // dut.skid_0
-  wire [1024:0] probe_skid1;        // dut.skid_1 (READ_LATENCY 2)
+  wire [1024:0] probe_skid1;        // dut.skid_1
+  wire [1024:0] probe_skid2;        // dut.skid_2 (READ_LATENCY 2)
   wire          probe_more;         // dut.more_q
   wire          probe_one;          // dut.one_q
-  wire          probe_room;         // dut.room_q
+  wire          probe_issue;        // dut.issue_q
+  wire          probe_taken;        // dut.taken_q
+  wire          probe_busy_q;       // dut.busy_q
+  wire          probe_lines_any;    // dut.lines_any_q
+  wire          probe_lines_one;    // dut.lines_one_q
   wire          probe_valid;        // dut.valid_q
-  wire [3:0]    probe_steer;        // dut.steer (FANOUT_COPIES 1): take_0, take_1, from_buffer, from_1
+  wire [STEER_BITS-1:0] probe_steer;   // dut.steer (FANOUT_COPIES 1): takes, from_buffer, head
+  wire [HEAD_BITS:0]    probe_side;    // dut.side_steer_q: from_buffer, head
   wire [READ_LATENCY-1:0] probe_landing_raw;  // dut.landing_q
   wire [READ_LATENCY-1:0] probe_last_raw;     // dut.last_q
   wire [1:0]    probe_landing = {{(2-READ_LATENCY){1'b0}}, probe_landing_raw};
   wire [1:0]    probe_last    = {{(2-READ_LATENCY){1'b0}}, probe_last_raw};
+  wire [1:0]    probe_head    = {{(2-HEAD_BITS){1'b0}}, probe_head_raw};
 
   // What the frame should be: settings at its start, reads issued, beats handed on.
   reg          active_q;
+  reg          accepted_q;  // a start was taken in the last clock
   reg [AW-1:0] base_l_q, base_r_q, lines_q;
   reg [AW:0]   issued_q, handed_q;
   wire         accept    = start && !busy;
   wire         handshake = tvalid && m_axis_tready;
+  always @(posedge clk) accepted_q <= !rst && accept;
   always @(posedge clk) begin
     if (rst) begin
       active_q <= 1'b0;
@@ -126,6 +138,18 @@ module sram_reader_check #(
   // The landing line's index and the index of the line behind the head of the buffer.
   wire [AW:0]   landing_index = handed_q + probe_held;
 
+  // A buffer position, the entry at it, and the beat line k must give.
+  function [1:0] wrap(input [2:0] position);
+    wrap = (position >= DEPTH) ? position - DEPTH : position;
+  endfunction
+  function [1024:0] entry(input [1:0] index);
+    entry = (index == 0) ? probe_skid0 : (index == 1) ? probe_skid1 : probe_skid2;
+  endfunction
+  function [1024:0] line_word(input [AW:0] k);
+    line_word = {k + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + k[AW-1:0], {(512-AW){1'b0}}, base_l_q + k[AW-1:0]};
+  endfunction
+  integer i;
+
   reg past_valid = 1'b0;
   always @(posedge clk) past_valid <= 1'b1;
 
@@ -143,45 +167,37 @@ module sram_reader_check #(
         assert (tlast == (handed_q + 1'b1 == lines_q));
       end
       // Inductive strengthening: the reader's counters against the harness's.
-      assert (probe_outstanding == issued_q - handed_q && probe_outstanding <= READ_LATENCY);
-      assert (probe_held <= READ_LATENCY);
+      assert (probe_outstanding == issued_q - handed_q && probe_outstanding <= DEPTH);
+      assert (probe_held <= DEPTH && probe_head < DEPTH);
       assert (probe_outstanding == probe_held + probe_landing[0] + probe_landing[1]);
+      if (probe_issue) assert (probe_outstanding < DEPTH && !probe_taken);
       assert (issued_q <= lines_q || !active_q);
       if (active_q) assert (probe_to_issue == lines_q - issued_q[AW-1:0] && handed_q <= lines_q);
-      if (!active_q) assert (probe_outstanding == 0 && probe_to_issue == 0);
-      if (READ_LATENCY == 1) begin
-        assert (probe_landing[1] == 1'b0 && !probe_head);
-        if (probe_held != 0) assert (probe_skid0 == {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
-                                                     {(512-AW){1'b0}}, base_l_q + line_in});
-        if (probe_landing[0]) assert (probe_last[0] == (landing_index + 1'b1 == lines_q) && due_q[0]
-                                      && due_l_q[0] == base_l_q + landing_index[AW-1:0]
-                                      && due_r_q[0] == base_r_q + landing_index[AW-1:0]);
-      end else begin
-        if (probe_held != 0) assert ((probe_head ? probe_skid1 : probe_skid0) ==
-                                     {handed_q + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in,
-                                      {(512-AW){1'b0}}, base_l_q + line_in});
-        if (probe_held == 2) assert ((probe_head ? probe_skid0 : probe_skid1) ==
-                                     {handed_q + 2'd2 == lines_q, {(512-AW){1'b0}}, base_r_q + line_in + 1'b1,
-                                      {(512-AW){1'b0}}, base_l_q + line_in + 1'b1});
-        // The read landing now, and the one behind it, carry the next indices after the buffer.
-        if (probe_landing[1]) assert (probe_last[1] == (landing_index + 1'b1 == lines_q) && due_q[1]
-                                      && due_l_q[1] == base_l_q + landing_index[AW-1:0]
-                                      && due_r_q[1] == base_r_q + landing_index[AW-1:0]);
-        if (probe_landing[0]) assert (probe_last[0] == (landing_index + probe_landing[1] + 1'b1 == lines_q) && due_q[0]
-                                      && due_l_q[0] == base_l_q + landing_index[AW-1:0] + probe_landing[1]
-                                      && due_r_q[0] == base_r_q + landing_index[AW-1:0] + probe_landing[1]);
+      if (!active_q) assert (probe_outstanding == 0);
+      // The clock after a start: the length tests hold the frame's, nothing is under way yet.
+      assert (probe_taken == accepted_q);
+      if (probe_taken) assert (probe_lines_any == (lines_q != 0) && probe_lines_one == (lines_q == 1)
+                               && issued_q == 0 && handed_q == 0 && !probe_more && !probe_busy_q);
+      else if (active_q) assert (probe_busy_q && probe_more == (probe_to_issue != 0) && probe_one == (probe_to_issue == 1));
+      else assert (!probe_busy_q && !probe_more && !probe_issue);
+      // Every line in the buffer, oldest at the head, and the reads in flight behind them.
+      for (i = 0; i < DEPTH; i = i + 1) begin
+        if (i < probe_held) assert (entry(wrap(probe_head + i)) == line_word(handed_q + i));
       end
-      // The reader's precomputed flags and its buffer's steering registers.
-      assert (probe_more == (probe_to_issue != 0) && probe_one == (probe_to_issue == 1));
-      assert (probe_room == (probe_outstanding < READ_LATENCY));
+      if (probe_landing[READ_LATENCY-1])
+        assert (probe_last[READ_LATENCY-1] == (landing_index + 1'b1 == lines_q) && due_q[READ_LATENCY-1]
+                && due_l_q[READ_LATENCY-1] == base_l_q + landing_index[AW-1:0]
+                && due_r_q[READ_LATENCY-1] == base_r_q + landing_index[AW-1:0]);
+      if (READ_LATENCY == 2 && probe_landing[0])
+        assert (probe_last[0] == (landing_index + probe_landing[1] + 1'b1 == lines_q) && due_q[0]
+                && due_l_q[0] == base_l_q + landing_index[AW-1:0] + probe_landing[1]
+                && due_r_q[0] == base_r_q + landing_index[AW-1:0] + probe_landing[1]);
+      // The reader's registered tvalid and its buffer's steering registers.
       assert (probe_valid == (probe_held != 0 || probe_landing[READ_LATENCY-1]));
-      assert (probe_steer[1] == (probe_held != 0));  // from_buffer
-      if (READ_LATENCY == 1) begin
-        assert (probe_steer[3] == (probe_held == 0) && probe_steer[2] && !probe_steer[0]);
-      end else begin
-        assert (probe_steer[0] == probe_head);
-        assert (probe_steer[3] == !(probe_held == 2 || (probe_held == 1 && !probe_head)));
-        assert (probe_steer[2] == !(probe_held == 2 || (probe_held == 1 && probe_head)));
+      assert (probe_steer[HEAD_BITS] == (probe_held != 0) && probe_side[HEAD_BITS] == (probe_held != 0));
+      assert (probe_steer[HEAD_BITS-1:0] == probe_head_raw && probe_side[HEAD_BITS-1:0] == probe_head_raw);
+      for (i = 0; i < DEPTH; i = i + 1) begin
+        assert (probe_steer[HEAD_BITS + 1 + i] == !(wrap(i + DEPTH - probe_head) < probe_held));
       end
       // While a frame runs, the SRAM answers exactly the reads the reader waits for.
       if (READ_LATENCY == 1 && active_q) assert (due_q[0] == probe_landing[0]);

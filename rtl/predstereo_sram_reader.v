@@ -29,7 +29,7 @@
 module predstereo_sram_reader #(
     parameter integer ADDR_WIDTH   = 20,  // line address bits: 20 holds the largest legal frame (2^24 - 1 pixels, 798,916 lines)
     parameter integer READ_LATENCY = 1,   // clocks from a read enable to its rdata: 1 or 2
-    parameter integer FANOUT_COPIES = 8   // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
+    parameter integer FANOUT_COPIES = 16  // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
 ) (
     input  wire                  clk,
     input  wire                  rst,
@@ -86,6 +86,12 @@ module predstereo_sram_reader #(
   reg lines_one_q;    // `lines` of the last clock was 1
   wire busy_now = busy_q || (taken_q && lines_any_q);
   wire accept   = start && !busy_now;
+  // While idle the counters follow the frame request in every clock, so
+  // they hold the start clock's settings when a start is taken, and their
+  // load is one LUT of registers rather than the start pin's logic fanned
+  // out to 60 clock enables. After a frame of no lines they simply go on
+  // following it: nothing reads them until a frame with lines is taken.
+  wire idle     = !busy_now;
 
   reg                  more_q;         // to_issue_q != 0 (from the clock after taken_q)
   reg                  one_q;          // to_issue_q == 1: the next read is the frame's last
@@ -282,7 +288,7 @@ module predstereo_sram_reader #(
         if (issue_q) one_q <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
       end
       more_q <= more_next;
-      if (accept)       to_issue_q <= lines;
+      if (idle)         to_issue_q <= lines;
       else if (issue_q) to_issue_q <= to_issue_q - 1'b1;
       issue_q       <= issue_next;
       outstanding_q <= outstanding_next;
@@ -298,7 +304,7 @@ module predstereo_sram_reader #(
   end
 
   always @(posedge clk) begin
-    if (accept) begin
+    if (idle) begin
       addr_l_q <= left_base;
       addr_r_q <= right_base;
     end else if (issue_q) begin
