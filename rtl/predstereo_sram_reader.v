@@ -29,7 +29,7 @@
 module predstereo_sram_reader #(
     parameter integer ADDR_WIDTH   = 20,  // line address bits: 20 holds the largest legal frame (2^24 - 1 pixels, 798,916 lines)
     parameter integer READ_LATENCY = 1,   // clocks from a read enable to its rdata: 1 or 2
-    parameter integer FANOUT_COPIES = 16  // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
+    parameter integer FANOUT_COPIES = 8   // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
 ) (
     input  wire                  clk,
     input  wire                  rst,
