@@ -187,21 +187,13 @@ module predstereo_sram_reader #(
   wire                 issue_next       = m_axis_tready ? issue_if_ready : issue_if_stall;
   wire [1:0]           outstanding_next = m_axis_tready ? outstanding_if_ready : outstanding_if_stall;
 
-  // Per copy: a copy of tready and the entries' takes for either value of
-  // it, picked in the slice; the output's select (buffer or SRAM, which
-  // entry) picked by tready before the register, so that it drives the
-  // slice's multiplexers straight from a flop: that multiplexer leads on
-  // into the sink's beat register, the takes only to the entries' enables.
-  localparam integer SELECT_BITS = HEAD_BITS + 1;
-  localparam integer COPY_BITS   = 1 + 2 * DEPTH + SELECT_BITS;
-  wire [SELECT_BITS-1:0] select_next = m_axis_tready ? steer_if_ready[HEAD_BITS:0] : steer_if_stall[HEAD_BITS:0];
-  wire [COPY_BITS*FANOUT_COPIES-1:0] steer_choices;
+  wire [(2*STEER_BITS+1)*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
   predstereo_copies #(
-      .WIDTH (COPY_BITS),
+      .WIDTH (2 * STEER_BITS + 1),
       .COPIES(FANOUT_COPIES)
   ) u_steer (
       .clk(clk),
-      .d  ({m_axis_tready, steer_if_ready[STEER_BITS-1 -: DEPTH], steer_if_stall[STEER_BITS-1 -: DEPTH], select_next}),
+      .d  ({m_axis_tready, steer_if_ready, steer_if_stall}),
       .q  (steer_choices)
   );
   wire [STEER_BITS*FANOUT_COPIES-1:0] steer;
@@ -217,9 +209,8 @@ module predstereo_sram_reader #(
     for (c = 0; c < FANOUT_COPIES; c = c + 1) begin : g_slice
       localparam integer LO = c * (BEAT_BITS + 1) / FANOUT_COPIES;
       localparam integer HI = (c + 1) * (BEAT_BITS + 1) / FANOUT_COPIES - 1;
-      wire [COPY_BITS-1:0] choices = steer_choices[COPY_BITS*c +: COPY_BITS];
-      wire [DEPTH-1:0]     takes   = choices[COPY_BITS-1] ? choices[COPY_BITS-2 -: DEPTH] : choices[SELECT_BITS +: DEPTH];
-      assign steer[STEER_BITS*c +: STEER_BITS] = {takes, choices[SELECT_BITS-1:0]};
+      wire [2*STEER_BITS:0] choices = steer_choices[(2*STEER_BITS+1)*c +: 2*STEER_BITS+1];
+      assign steer[STEER_BITS*c +: STEER_BITS] = choices[2*STEER_BITS] ? choices[2*STEER_BITS-1:STEER_BITS] : choices[STEER_BITS-1:0];
       wire [DEPTH-1:0]     take        = steer[STEER_BITS*c + HEAD_BITS + 1 +: DEPTH];
       wire                 from_buffer = steer[STEER_BITS*c + HEAD_BITS];
       wire [HEAD_BITS-1:0] head        = steer[STEER_BITS*c +: HEAD_BITS];
@@ -244,16 +235,19 @@ module predstereo_sram_reader #(
   endgenerate
 
   // The side band (the two status bytes and tlast) is multiplexed apart
-  // from the slices, by a select register of its own. A sink may decode
-  // these bits as they arrive (predstereo_top's line interface does, a
-  // clock ahead of its beat register), so they leave the reader one
-  // multiplexer from registers; the 17 multiplexers are the register's
-  // only load, so it can sit beside them and the sink.
+  // from the slices, by a steering register of its own that takes its value
+  // through the tready choice before the register rather than after it. A
+  // sink may decode these bits as they arrive (predstereo_top's line
+  // interface does, a clock ahead of its beat register), so they leave the
+  // reader one multiplexer from registers; the 17 multiplexers are the
+  // register's only load, so it can sit beside them and the sink.
   localparam integer SIDE_BITS = 17;
   localparam integer STATUS_L  = BEAT_BITS / 2 - 8;  // lowest bit of the left line's status byte
   localparam integer STATUS_R  = BEAT_BITS - 8;      // lowest bit of the right line's status byte (tlast above it)
   reg  [HEAD_BITS:0]   side_steer_q;  // {the output is the buffer's head, the head}
-  always @(posedge clk) side_steer_q <= select_next;
+  always @(posedge clk) begin
+    side_steer_q <= m_axis_tready ? steer_if_ready[HEAD_BITS:0] : steer_if_stall[HEAD_BITS:0];
+  end
   wire [SIDE_BITS-1:0] side_landed = {landed[BEAT_BITS:STATUS_R], landed[STATUS_L +: 8]};
   wire [SIDE_BITS-1:0] side_0      = {skid_0[BEAT_BITS:STATUS_R], skid_0[STATUS_L +: 8]};
   wire [SIDE_BITS-1:0] side_1      = {skid_1[BEAT_BITS:STATUS_R], skid_1[STATUS_L +: 8]};

@@ -401,9 +401,9 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "reader_steer_choice",
         "predstereo_sram_reader.v",
-        "choices[COPY_BITS-1] ? choices[COPY_BITS-2 -: DEPTH] : choices[SELECT_BITS +: DEPTH];",
-        "choices[COPY_BITS-2 -: DEPTH];",
-        "the skid entries' takes use the ready case whatever tready was",
+        "choices[2*STEER_BITS] ? choices[2*STEER_BITS-1:STEER_BITS] : choices[STEER_BITS-1:0];",
+        "choices[2*STEER_BITS-1:STEER_BITS];",
+        "the skid steering takes the ready case whatever tready was",
     ),
     Mutant(
         "reader_steer_stall",
@@ -413,11 +413,11 @@ MUTANTS: tuple[Mutant, ...] = (
         "the skid steering worked out ahead gets the landing line's push wrong for either value of tready",
     ),
     Mutant(
-        "reader_select_steer",
+        "reader_side_steer",
         "predstereo_sram_reader.v",
-        "wire [SELECT_BITS-1:0] select_next = m_axis_tready ? steer_if_ready[HEAD_BITS:0] : steer_if_stall[HEAD_BITS:0];",
-        "wire [SELECT_BITS-1:0] select_next = steer_if_ready[HEAD_BITS:0];",
-        "the output select (slices and side band) takes the ready case whatever tready was",
+        "side_steer_q <= m_axis_tready ? steer_if_ready[HEAD_BITS:0] : steer_if_stall[HEAD_BITS:0];",
+        "side_steer_q <= steer_if_ready[HEAD_BITS:0];",
+        "the side band's steering (status bytes, tlast) takes the ready case whatever tready was",
     ),
     Mutant(
         "reader_taken_busy",
