@@ -17,7 +17,8 @@
 `default_nettype none
 
 module sram_reader_check #(
-    parameter integer READ_LATENCY = 1  // the SRAM under the reader: 1 or 2
+    parameter integer READ_LATENCY = 1,  // the SRAM under the reader: 1 or 2
+    parameter integer ISSUE_AHEAD  = 1   // the reader's form: 1 read issue registered ahead, 0 issue as logic of tready
 ) (
     input wire                  clk,
     input wire                  rst_in,
@@ -57,7 +58,8 @@ module sram_reader_check #(
   predstereo_sram_reader #(
       .ADDR_WIDTH   (AW),
       .READ_LATENCY (READ_LATENCY),
-      .FANOUT_COPIES(1)
+      .FANOUT_COPIES(1),
+      .ISSUE_AHEAD  (ISSUE_AHEAD)
   ) dut (
       .clk          (clk),
       .rst          (rst),
@@ -80,7 +82,7 @@ module sram_reader_check #(
   );
 
   // Probes of the reader's state (formal/sram_reader.sby connects them after flattening).
-  localparam integer DEPTH      = READ_LATENCY + 1;              // the reader's skid entries
+  localparam integer DEPTH      = READ_LATENCY + ISSUE_AHEAD;    // the reader's skid entries
   localparam integer HEAD_BITS  = (DEPTH > 2) ? 2 : 1;
   localparam integer STEER_BITS = DEPTH + 1 + HEAD_BITS;
   wire [1:0]    probe_outstanding;  // dut.outstanding_q
@@ -92,7 +94,7 @@ module sram_reader_check #(
   wire [1024:0] probe_skid2;        // dut.skid_2 (READ_LATENCY 2)
   wire          probe_more;         // dut.more_q
   wire          probe_one;          // dut.one_q
-  wire          probe_issue;        // dut.issue_q
+  wire          probe_issue;        // dut.issue (issue_q at ISSUE_AHEAD 1)
   wire          probe_taken;        // dut.taken_q
   wire          probe_busy_q;       // dut.busy_q
   wire          probe_lines_any;    // dut.lines_any_q
@@ -170,7 +172,7 @@ module sram_reader_check #(
       assert (probe_outstanding == issued_q - handed_q && probe_outstanding <= DEPTH);
       assert (probe_held <= DEPTH && probe_head < DEPTH);
       assert (probe_outstanding == probe_held + probe_landing[0] + probe_landing[1]);
-      if (probe_issue) assert (probe_outstanding < DEPTH && !probe_taken);
+      if (probe_issue) assert (!probe_taken && (probe_outstanding < DEPTH || (ISSUE_AHEAD == 0 && handshake)));
       assert (issued_q <= lines_q || !active_q);
       if (active_q) assert (probe_to_issue == lines_q - issued_q[AW-1:0] && handed_q <= lines_q);
       if (!active_q) assert (probe_outstanding == 0);

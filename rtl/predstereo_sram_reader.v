@@ -12,11 +12,15 @@
 // goes into the buffer, which is therefore never full when a line lands.
 // So under back-pressure no read is lost or repeated.
 //
-// The read issue is a register, decided a clock ahead on the assumption
-// that the sink takes nothing in the clock it issues: the sink's tready
-// then reaches only flops' D inputs, never the read enables or the address
+// ISSUE_AHEAD picks how a read is issued. At 1 (the FPGA form) the read
+// issue is a register, decided a clock ahead on the assumption that the
+// sink takes nothing in the clock it issues: the sink's tready then
+// reaches only flops' D inputs, never the read enables or the address
 // counters. The price is one buffer entry more than the reads in flight
-// (DEPTH = READ_LATENCY + 1), which keeps one line a clock at full speed.
+// (DEPTH = READ_LATENCY + 1), 1,025 flip-flops, which keeps one line a
+// clock at full speed. At 0 (the ASIC form) a read may also go out in a
+// clock that hands one on, so the issue is logic of registers and that
+// clock's tready, and DEPTH = READ_LATENCY.
 //
 // The frame's bases and length are taken at `start`; the host may set up
 // the next frame while this one is read. The first read goes out two
@@ -29,7 +33,8 @@
 module predstereo_sram_reader #(
     parameter integer ADDR_WIDTH   = 20,  // line address bits: 20 holds the largest legal frame (2^24 - 1 pixels, 798,916 lines)
     parameter integer READ_LATENCY = 1,   // clocks from a read enable to its rdata: 1 or 2
-    parameter integer FANOUT_COPIES = 8   // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
+    parameter integer FANOUT_COPIES = 8,  // copies of the skid buffer's steering registers, each for 1/FANOUT_COPIES of its 1,025 bits
+    parameter integer ISSUE_AHEAD   = 1   // 1: read issue registered a clock ahead, one skid entry more (FPGA); 0: issue as logic of tready (ASIC)
 ) (
     input  wire                  clk,
     input  wire                  rst,
@@ -55,7 +60,7 @@ module predstereo_sram_reader #(
 );
 
   localparam integer BEAT_BITS  = 1024;
-  localparam integer DEPTH      = READ_LATENCY + 1;         // skid entries: the reads in flight, and one for the clock issue runs ahead
+  localparam integer DEPTH      = READ_LATENCY + ISSUE_AHEAD;  // skid entries: the reads in flight, and one for the clock issue runs ahead
   localparam integer HEAD_BITS  = (DEPTH > 2) ? 2 : 1;      // bits of the buffer's head index
   localparam integer STEER_BITS = DEPTH + 1 + HEAD_BITS;    // per copy: each entry takes the landing line, the output is the head, the head
   localparam integer LAST_INDEX = DEPTH - 1;
@@ -68,6 +73,9 @@ module predstereo_sram_reader #(
     end
     if (FANOUT_COPIES < 1 || FANOUT_COPIES > 64) begin : g_bad_copies
       predstereo_parameter_error_FANOUT_COPIES_must_be_1_to_64 u_error ();
+    end
+    if (ISSUE_AHEAD < 0 || ISSUE_AHEAD > 1) begin : g_bad_issue
+      predstereo_parameter_error_ISSUE_AHEAD_must_be_0_or_1 u_error ();
     end
     if (ADDR_WIDTH < 2 || ADDR_WIDTH > 32) begin : g_bad_addr_width  // 2: to_issue_q is compared with 2
       predstereo_parameter_error_ADDR_WIDTH_must_be_2_to_32 u_error ();
@@ -97,7 +105,8 @@ module predstereo_sram_reader #(
   reg                  one_q;          // to_issue_q == 1: the next read is the frame's last
   reg [ADDR_WIDTH-1:0] to_issue_q;     // lines of the frame not yet read
   reg [ADDR_WIDTH-1:0] addr_l_q, addr_r_q;
-  reg                  issue_q;        // a read goes out in this clock
+  wire                 issue;          // a read goes out in this clock
+  reg                  issue_q;        // ISSUE_AHEAD 1: the next clock issues
   reg [1:0]            outstanding_q;  // reads issued and not yet handed on, 0..DEPTH
   reg [1:0]            held_q;         // lines in the skid buffer, 0..DEPTH
   reg [HEAD_BITS-1:0]  head_q;         // the entry holding the oldest line
@@ -146,10 +155,11 @@ module predstereo_sram_reader #(
     end
   endfunction
 
-  wire more_next = taken_q ? lines_any_q : (issue_q ? !one_q : more_q);
+  wire more_next = taken_q ? lines_any_q : (issue ? !one_q : more_q);
   wire [1:0]            held_if_ready, held_if_stall;
   wire [HEAD_BITS-1:0]  head_if_ready, head_if_stall;
   wire                  issue_if_ready, issue_if_stall;
+  wire                  issue_now_if_ready, issue_now_if_stall;
   wire [1:0]            outstanding_if_ready, outstanding_if_stall;
   wire [STEER_BITS-1:0] steer_if_ready, steer_if_stall;
   genvar r, e;
@@ -161,7 +171,9 @@ module predstereo_sram_reader #(
       wire [1:0] held_then = held_q + {1'b0, pushes} - {1'b0, pops};
       wire [HEAD_BITS-1:0] head_then = !pops ? head_q : (head_q == LAST_ENTRY) ? {HEAD_BITS{1'b0}} : head_q + 1'b1;
       wire [1:0] head_wide = widen_head(head_then);
-      wire [1:0] outstanding_then = outstanding_q + {1'b0, issue_q} - {1'b0, valid_q && (r == 1)};
+      // This clock's issue: the register, or (ISSUE_AHEAD 0) room now or a line handed on.
+      wire       issue_now  = (ISSUE_AHEAD != 0) ? issue_q : more_q && (outstanding_q < DEPTH_COUNT || (valid_q && (r == 1)));
+      wire [1:0] outstanding_then = outstanding_q + {1'b0, issue_now} - {1'b0, valid_q && (r == 1)};
       // The next clock issues if the frame has lines left and, should the
       // sink take nothing then, its line still has a place.
       wire       issue_then = !rst && more_next && (outstanding_then < DEPTH_COUNT);
@@ -175,16 +187,20 @@ module predstereo_sram_reader #(
       wire [STEER_BITS-1:0] steering = {take_then, !rst && (held_then != 2'd0), rst ? {HEAD_BITS{1'b0}} : head_then};
       if (r == 1) begin : g_ready
         assign {held_if_ready, head_if_ready, steer_if_ready} = {held_then, head_then, steering};
-        assign {issue_if_ready, outstanding_if_ready} = {issue_then, outstanding_then};
+        assign {issue_if_ready, outstanding_if_ready, issue_now_if_ready} = {issue_then, outstanding_then, issue_now};
       end else begin : g_stall
         assign {held_if_stall, head_if_stall, steer_if_stall} = {held_then, head_then, steering};
-        assign {issue_if_stall, outstanding_if_stall} = {issue_then, outstanding_then};
+        assign {issue_if_stall, outstanding_if_stall, issue_now_if_stall} = {issue_then, outstanding_then, issue_now};
       end
     end
   endgenerate
   wire [1:0]           held_next        = m_axis_tready ? held_if_ready : held_if_stall;
   wire [HEAD_BITS-1:0] head_next        = m_axis_tready ? head_if_ready : head_if_stall;
   wire                 issue_next       = m_axis_tready ? issue_if_ready : issue_if_stall;
+  // ISSUE_AHEAD 1: issue_q, taken in the clock before. ISSUE_AHEAD 0: one
+  // LUT of registers and tready (`predstereo_top`'s tready is one LUT of
+  // its registers).
+  assign issue = (ISSUE_AHEAD != 0) ? issue_q : (m_axis_tready ? issue_now_if_ready : issue_now_if_stall);
   wire [1:0]           outstanding_next = m_axis_tready ? outstanding_if_ready : outstanding_if_stall;
 
   wire [(2*STEER_BITS+1)*FANOUT_COPIES-1:0] steer_choices;  // per copy: tready, steering if it was 1, steering if it was 0
@@ -264,7 +280,7 @@ module predstereo_sram_reader #(
 
   // ---------------------------------------------------------------- reads
   // The landing pipeline: a read issued now lands READ_LATENCY clocks on.
-  wire landing_next = (READ_LATENCY == 1) ? issue_q : landing_q[0];
+  wire landing_next = (READ_LATENCY == 1) ? issue : landing_q[0];
 
   always @(posedge clk) begin
     if (rst) begin
@@ -285,12 +301,12 @@ module predstereo_sram_reader #(
         one_q  <= lines_one_q;
       end else begin
         if (pop && m_axis_tlast) busy_q <= 1'b0;
-        if (issue_q) one_q <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
+        if (issue) one_q <= (to_issue_q == {{(ADDR_WIDTH-2){1'b0}}, 2'b10});
       end
       more_q <= more_next;
       if (idle)         to_issue_q <= lines;
-      else if (issue_q) to_issue_q <= to_issue_q - 1'b1;
-      issue_q       <= issue_next;
+      else if (issue)   to_issue_q <= to_issue_q - 1'b1;
+      issue_q       <= (ISSUE_AHEAD != 0) && issue_next;
       outstanding_q <= outstanding_next;
       held_q        <= held_next;
       head_q        <= head_next;
@@ -307,7 +323,7 @@ module predstereo_sram_reader #(
     if (idle) begin
       addr_l_q <= left_base;
       addr_r_q <= right_base;
-    end else if (issue_q) begin
+    end else if (issue) begin
       addr_l_q <= addr_l_q + 1'b1;
       addr_r_q <= addr_r_q + 1'b1;
     end
@@ -317,12 +333,12 @@ module predstereo_sram_reader #(
   generate
     if (READ_LATENCY == 1) begin : g_latency_1
       always @(posedge clk) begin
-        landing_q <= rst ? 1'b0 : issue_q;
+        landing_q <= rst ? 1'b0 : issue;
         last_q    <= one_q;
       end
     end else begin : g_latency_2
       always @(posedge clk) begin
-        landing_q <= rst ? 2'b00 : {landing_q[0], issue_q};
+        landing_q <= rst ? 2'b00 : {landing_q[0], issue};
         last_q    <= {last_q[0], one_q};
       end
     end
@@ -330,8 +346,8 @@ module predstereo_sram_reader #(
 
   assign busy          = busy_now;
   assign start_ignored = start && busy_now;
-  assign sram_l_en     = issue_q;
-  assign sram_r_en     = issue_q;
+  assign sram_l_en     = issue;
+  assign sram_r_en     = issue;
   assign sram_l_addr   = addr_l_q;
   assign sram_r_addr   = addr_r_q;
 

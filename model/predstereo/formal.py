@@ -78,9 +78,12 @@ PROOFS = (
     Proof("predictor.walk", "tree walk: the same, 15 clocks (k-induction)", True),
     Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
-    Proof("sram_reader.latency1", "SRAM reader, read latency 1: every line once, in order, right data and tlast, none lost "
-          "under any tready; start while busy ignored (k-induction)", True),
-    Proof("sram_reader.latency2", "SRAM reader, read latency 2: the same, with the two-entry skid buffer (k-induction)", True),
+    Proof("sram_reader.latency1", "SRAM reader, read latency 1, issue registered ahead: every line once, in order, right "
+          "data and tlast, none lost under any tready; start while busy ignored (k-induction)", True),
+    Proof("sram_reader.latency2", "SRAM reader, read latency 2: the same, with the three-entry skid buffer (k-induction)", True),
+    Proof("sram_reader.latency1_direct", "SRAM reader, read latency 1, issue as logic of tready (ISSUE_AHEAD 0, one entry): "
+          "the same (k-induction)", True),
+    Proof("sram_reader.latency2_direct", "SRAM reader, read latency 2, ISSUE_AHEAD 0 (two entries): the same (k-induction)", True),
     Proof("top_protocol", "top: no tvalid->tready path; APB3 pready/pslverr/reads; reset values, idle after rst (BMC 12)", True),
     Proof("top_latency.area", "area profile: one result_valid per frame taken, in order, <= 467 clocks after its last beat", True),
     Proof("top_latency.speed", "speed profile: the same, <= 480 clocks (SPEC: 512)", False),

@@ -284,10 +284,14 @@ async def reset_mid_frame(dut: object) -> None:
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
+@pytest.mark.parametrize("issue_ahead", [1, 0])
 @pytest.mark.parametrize("latency", [1, 2])
-def test_sram_reader(sim: str, latency: int) -> None:
+def test_sram_reader(sim: str, latency: int, issue_ahead: int) -> None:
+    """Both forms of the read issue (ISSUE_AHEAD 1: registered, the FPGA form; 0: logic of tready, the ASIC
+    form): the same beats, the same clocks at full speed."""
     # Icarus runs this bench about 3x slower: it sweeps every third length past SHORT_LINES.
-    run("predstereo_sram_reader", __file__, sim, {"READ_LATENCY": latency, "ADDR_WIDTH": 10, "STRIDE": 3 if sim == "icarus" else 1})
+    run("predstereo_sram_reader", __file__, sim, {"READ_LATENCY": latency, "ISSUE_AHEAD": issue_ahead, "ADDR_WIDTH": 10,
+                                                 "STRIDE": 3 if sim == "icarus" else 1})
 
 
 def test_sram_reader_wide_addresses() -> None:

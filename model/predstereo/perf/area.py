@@ -43,6 +43,9 @@ MODULES = {
     # The SRAM front end (SPEC 7).
     "SRAM reader, READ_LATENCY 1": ("predstereo_sram_reader", {"READ_LATENCY": 1}),
     "SRAM reader, READ_LATENCY 2": ("predstereo_sram_reader", {"READ_LATENCY": 2}),
+    # The ASIC form of the read issue (the area profile's): one skid entry fewer.
+    "SRAM reader, READ_LATENCY 1, ISSUE_AHEAD 0": ("predstereo_sram_reader", {"READ_LATENCY": 1, "ISSUE_AHEAD": 0}),
+    "SRAM reader, READ_LATENCY 2, ISSUE_AHEAD 0": ("predstereo_sram_reader", {"READ_LATENCY": 2, "ISSUE_AHEAD": 0}),
     "SRAM registers": ("predstereo_sram_regs", {}),
     "whole block with SRAM front end, area profile": ("predstereo_sram_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'}),
     "whole block with SRAM front end, speed profile": ("predstereo_sram_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'}),

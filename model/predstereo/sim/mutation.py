@@ -42,8 +42,11 @@ TOP_AREA = "tb/top/test_top.py::test_top_area_profile[verilator]"
 DATAPATH_AREA = "tb/datapath/test_datapath.py::test_datapath_area_profile[verilator]"
 OVERFLOW_AREA = "tb/datapath/test_datapath.py::test_datapath_area_overflow[verilator]"
 OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
-READER_1 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-verilator]"
-READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-verilator]"
+# test_sram_reader[READ_LATENCY-ISSUE_AHEAD-simulator]
+READER_1 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-1-verilator]"
+READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-1-verilator]"
+READER_1_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-0-verilator]"
+READER_2_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-0-verilator]"
 TOP_SRAM = "tb/top/test_top.py::test_top_sram[verilator-1-SPEED]"
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -67,7 +70,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol", "top_latency.area", "top_latency.speed")),
-    "predstereo_sram_reader.v": ((READER_1, READER_2, TOP_SRAM), ("sram_reader.latency1", "sram_reader.latency2")),
+    "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM), ("sram_reader.latency1", "sram_reader.latency2", "sram_reader.latency1_direct", "sram_reader.latency2_direct")),
     "predstereo_sram_regs.v": ((TOP_SRAM,), ()),
     "predstereo_sram_top.v": ((TOP_SRAM,), ()),
 }
@@ -383,6 +386,13 @@ MUTANTS: tuple[Mutant, ...] = (
         "wire       issue_then = !rst && more_next && (outstanding_then < DEPTH_COUNT);",
         "wire       issue_then = !rst && more_next && (outstanding_then <= DEPTH_COUNT);",
         "off by one: a read issued with no place for its line under back-pressure",
+    ),
+    Mutant(
+        "reader_room_direct",
+        "predstereo_sram_reader.v",
+        "more_q && (outstanding_q < DEPTH_COUNT || (valid_q && (r == 1)));",
+        "more_q && (outstanding_q <= DEPTH_COUNT || (valid_q && (r == 1)));",
+        "ISSUE_AHEAD 0: a read issued with no place for its line under back-pressure",
     ),
     Mutant(
         "reader_push",
