@@ -70,7 +70,9 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol", "top_latency.area", "top_latency.speed")),
-    "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM), ("sram_reader.latency1", "sram_reader.latency2", "sram_reader.latency1_direct", "sram_reader.latency2_direct")),
+    "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM),
+                                 ("sram_reader.latency1", "sram_reader.latency2",
+                                  "sram_reader.latency1_direct", "sram_reader.latency2_direct")),
     "predstereo_sram_regs.v": ((TOP_SRAM,), ()),
     "predstereo_sram_top.v": ((TOP_SRAM,), ()),
 }
