@@ -407,7 +407,7 @@ MUTANTS: tuple[Mutant, ...] = (
         "reader_busy_early",
         "predstereo_sram_reader.v",
         "if (pop && m_axis_tlast) busy_q <= 1'b0;",
-        "if (issue_q && one_q) busy_q <= 1'b0;",
+        "if (issue && one_q) busy_q <= 1'b0;",
         "busy falls when the last read is issued, before its line is handed on",
     ),
     Mutant(

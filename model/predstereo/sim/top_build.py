@@ -40,9 +40,9 @@ SRAM_READ_LATENCY = 1
 
 
 def reader_first_beat(read_latency: int) -> int:
-    """Clocks from the reader's start to its first beat (rtl/predstereo_sram_reader.v): the clock after
-    the start looks at the frame's length (taken_q), the next issues the registered first read, and
-    the SRAM answers READ_LATENCY clocks later."""
+    """Clocks from the reader's start to its first beat (rtl/predstereo_sram_reader.v), the same for both
+    ISSUE_AHEAD forms: the clock after the start looks at the frame's length (taken_q), the next issues
+    the first read, and the SRAM answers READ_LATENCY clocks later."""
     return read_latency + 2
 
 
