@@ -12,7 +12,7 @@ from cli_run import predstereo
 from predstereo.features import pair_features
 from predstereo.imageio import load_rgb
 from predstereo.reference import float_features
-from predstereo.sim.top_build import reader_first_beat
+from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> Path:
@@ -118,7 +118,7 @@ def test_sim_through_the_sram_front_end(pair: tuple, sim: str, latency: int) -> 
     report = json.loads(done.stdout)
     assert report["match"] is True and report["results_out"] == 1 and report["front"] == "sram"
     assert report["features"] == list(pair_features(left, right).vector())
-    assert report["start_to_result"] == report["cycles"] + reader_first_beat(latency)
+    assert report["start_to_result"] == report["cycles"] + reader_first_beat(latency, reader_issue_ahead("SPEED"))
 
 
 def test_predict_uses_the_tree(pair: tuple, tmp_path: Path) -> None:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 from predstereo.errors import InputError
-from predstereo.sim.top_build import reader_first_beat
+from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead
 
 pytest.importorskip("sky130", reason="the synthesis tools are not installed (pip install -e '.[synth]')")
 
@@ -126,4 +126,4 @@ def test_bench_clocks_through_the_sram_front_end() -> None:
     latency = 2  # the build test_cli's SRAM run makes too
     row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
     assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
-    assert row["clocks"] == stream["clocks"] + reader_first_beat(latency) <= stream["clocks"] + latency + 2
+    assert row["clocks"] == stream["clocks"] + reader_first_beat(latency, reader_issue_ahead("SPEED")) <= stream["clocks"] + latency + 2

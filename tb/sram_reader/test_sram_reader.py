@@ -78,6 +78,7 @@ class ReaderTB:
         self.dut = dut
         params = bench_params()
         self.latency = int(params["READ_LATENCY"])
+        self.issue_ahead = int(params["ISSUE_AHEAD"])
         self.addr_width = int(params["ADDR_WIDTH"])
         self.size = 1 << self.addr_width
         self.rng, seed = bench_rng(91)
@@ -173,7 +174,7 @@ class ReaderTB:
         if frame.pattern == "always" and frame.lines:
             clocks = [c for c, _, _ in outcome.beats]
             first_beat = clocks[0] - outcome.start
-            assert first_beat == reader_first_beat(self.latency), f"{tag}: first beat {first_beat} clocks after start"
+            assert first_beat == reader_first_beat(self.latency, self.issue_ahead), f"{tag}: first beat {first_beat} clocks after start"
             assert clocks == list(range(clocks[0], clocks[0] + frame.lines)), f"{tag}: a clock without a beat at full speed"
 
 
@@ -234,10 +235,11 @@ async def back_to_back(dut: object) -> None:
             beats += await step_clock(tb, None)
         clocks = [c for c, _ in beats]
         assert [d for _, d in beats] == frame.expected, f"{lines} lines: beats differ from the SRAM"
-        first_beat = start_clock + reader_first_beat(tb.latency)
+        first_beat = start_clock + reader_first_beat(tb.latency, tb.issue_ahead)
         assert clocks == list(range(first_beat, first_beat + lines))
         if previous_last is not None:
-            assert clocks[0] - previous_last == reader_first_beat(tb.latency) + 1, f"gap {clocks[0] - previous_last} clocks between frames"
+            gap = clocks[0] - previous_last
+            assert gap == reader_first_beat(tb.latency, tb.issue_ahead) + 1, f"gap {gap} clocks between frames"
         previous_last = clocks[-1]
 
 

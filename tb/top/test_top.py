@@ -16,7 +16,7 @@ from predstereo.sim.bench import append_summary, bench_params, cycle
 from predstereo.sim.gls import run_gate_level
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
 from predstereo.sim.top import tree_writes
-from predstereo.sim.top_build import reader_first_beat, sram_top_parameters, top_parameters
+from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead, sram_top_parameters, top_parameters
 from predstereo.stream import Stream, pack_pair
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
@@ -239,7 +239,8 @@ class ThroughputTest(TopTest):
         for first, end in zip([0, *ends[:-1]], ends, strict=True):
             assert np.all(np.diff(handshakes[first:end]) == 1), "the reader must hand over a beat every clock inside a frame"
         gaps = [int(handshakes[end] - handshakes[end - 1]) for end in ends[:-1]]
-        expected = self.SRAM_SETUP_CLOCKS + reader_first_beat(int(bench_params()["READ_LATENCY"]))
+        params = bench_params()
+        expected = self.SRAM_SETUP_CLOCKS + reader_first_beat(int(params["READ_LATENCY"]), reader_issue_ahead(str(params["PROFILE"])))
         assert gaps == [expected] * len(gaps), f"clocks from a frame's last beat to the next one's first: {gaps}, expected {expected}"
 
 

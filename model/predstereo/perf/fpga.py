@@ -48,8 +48,17 @@ def file_tag(build: str) -> str:
     return "ecp5_" + "".join(c if c.isalnum() else "_" for c in build)
 
 
+# Modules synthesised apart, so that ABC cannot share logic across their boundary: the
+# reader's tready picks (rtl/predstereo_pick.v). Flattened, ABC folds tready into the logic
+# that computes the two values it picks between, and into the block's own handshake logic,
+# and tready runs from the block through LUTs spread over the die.
+KEEP_HIERARCHY = ("predstereo_pick",)
+
+
 def synth_ecp5(tag: str, params: dict, folder: Path, top: str = "predstereo_top") -> None:
-    lines = [*elaboration(top, params, folder), f"synth_ecp5 -top {top} -json {tag}.json"]
+    # Every instance sets its parameters, so the modules are named "$paramod\<module>\<parameters>".
+    kept = [f"setattr -mod -set keep_hierarchy 1 $paramod*{module}*" for module in KEEP_HIERARCHY]
+    lines = [*elaboration(top, params, folder), *kept, f"synth_ecp5 -top {top} -json {tag}.json"]
     yosys("\n".join(lines) + "\n", folder, f"{tag}_synth")
 
 

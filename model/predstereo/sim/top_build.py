@@ -39,11 +39,17 @@ SRAM_ADDR_WIDTH = 20
 SRAM_READ_LATENCY = 1
 
 
-def reader_first_beat(read_latency: int) -> int:
-    """Clocks from the reader's start to its first beat (rtl/predstereo_sram_reader.v), the same for both
-    ISSUE_AHEAD forms: the clock after the start looks at the frame's length (taken_q), the next issues
-    the first read, and the SRAM answers READ_LATENCY clocks later."""
-    return read_latency + 2
+def reader_issue_ahead(profile: str) -> int:
+    """The reader's form in predstereo_sram_top (its ISSUE_AHEAD default): the speed profile's registered
+    issue and ring of registers (1), the area profile's issue as logic of tready with a bypass (0)."""
+    return 0 if profile == "AREA" else 1
+
+
+def reader_first_beat(read_latency: int, issue_ahead: int) -> int:
+    """Clocks from the reader's start to its first beat (rtl/predstereo_sram_reader.v): the clock after the
+    start issues the first read and the SRAM answers READ_LATENCY clocks later, straight onto the output
+    in the bypass form (ISSUE_AHEAD 0), into the ring's head register, a clock more, in the other."""
+    return read_latency + 1 + issue_ahead
 
 
 def sram_top_parameters(squarer: str = "SERIAL", profile: str = "SPEED", latency: int = SRAM_READ_LATENCY,
