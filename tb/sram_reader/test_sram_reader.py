@@ -297,5 +297,5 @@ def test_sram_reader(sim: str, latency: int, issue_ahead: int) -> None:
 
 
 def test_sram_reader_wide_addresses() -> None:
-    """The default ADDR_WIDTH (20): the counters and the wrap at their full width."""
-    run("predstereo_sram_reader", __file__, "verilator", {"READ_LATENCY": 2, "ADDR_WIDTH": 20})
+    """The default ADDR_WIDTH (20): the counters and the wrap at their full width (the ring form, the default)."""
+    run("predstereo_sram_reader", __file__, "verilator", {"READ_LATENCY": 2, "ISSUE_AHEAD": 1, "ADDR_WIDTH": 20})
