@@ -21,13 +21,17 @@ BAD = [
     ("predstereo_sram_top", "READ_LATENCY", "3", "READ_LATENCY_must_be_1_or_2"),
     ("predstereo_sram_top", "ADDR_WIDTH", "33", "ADDR_WIDTH_must_be_2_to_32"),
     ("predstereo_sram_reader", "FANOUT_COPIES", "0", "FANOUT_COPIES_must_be_1_to_64"),
+    ("predstereo_sram_reader", "ISSUE_AHEAD", "2", "ISSUE_AHEAD_must_be_0_or_1"),
+    ("predstereo_pick", "WIDTH", "0", "WIDTH_must_be_at_least_1"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),
     ("predstereo_top", {"PROFILE": '"SPEED"', "TREE": '"WALK"'}),
     ("predstereo_top", {"PROFILE": '"AREA"', "TREE": '"PARALLEL"', "SQUARER": '"MUL"'}),
     ("predstereo_sram_top", {"READ_LATENCY": "2", "ADDR_WIDTH": "32"}),
+    ("predstereo_sram_reader", {"READ_LATENCY": "2", "ISSUE_AHEAD": "0"}),
 ]
+GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass"]
 
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:
@@ -59,7 +63,7 @@ def test_bad_parameter_stops_icarus_and_verilator(tmp_path: Path, top: str, name
         assert rule in done.stdout + done.stderr, (done.stdout + done.stderr)[-2000:]
 
 
-@pytest.mark.parametrize(("top", "params"), GOOD, ids=["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide"])
+@pytest.mark.parametrize(("top", "params"), GOOD, ids=GOOD_IDS)
 def test_legal_settings_elaborate(tmp_path: Path, top: str, params: dict[str, str]) -> None:
     for done in (iverilog(top, params, tmp_path / "sim"), verilator(top, params)):
         assert done.returncode == 0, (done.stdout + done.stderr)[-2000:]
