@@ -18,7 +18,7 @@ module predstereo_sram_top #(
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
     parameter [15:0]  TREE_PIPE        = (PROFILE == "AREA") ? 16'h0020 : 16'h003E,  // adder-tree levels to register
     parameter [63:0]  TREE             = (PROFILE == "AREA") ? "WALK" : "PARALLEL",  // "WALK" or "PARALLEL"
-    parameter integer ISSUE_AHEAD      = (PROFILE == "AREA") ? 0 : 1,  // the reader's read issue: 1 registered ahead (FPGA), 0 logic of tready (ASIC)
+    parameter integer ISSUE_AHEAD      = (PROFILE == "AREA") ? 0 : 1,  // the reader's form: 1 ring, beats from registers (FPGA), 0 bypass, fewer entries (ASIC)
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes

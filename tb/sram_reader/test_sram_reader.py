@@ -289,8 +289,8 @@ async def reset_mid_frame(dut: object) -> None:
 @pytest.mark.parametrize("issue_ahead", [1, 0])
 @pytest.mark.parametrize("latency", [1, 2])
 def test_sram_reader(sim: str, latency: int, issue_ahead: int) -> None:
-    """Both forms of the read issue (ISSUE_AHEAD 1: registered, the FPGA form; 0: logic of tready, the ASIC
-    form): the same beats, the same clocks at full speed."""
+    """Both forms (ISSUE_AHEAD 1: the ring, the speed profile's; 0: the bypass, the area profile's): the same
+    beats, a beat every clock at full speed, the first beat top_build.reader_first_beat clocks after the start."""
     # Icarus runs this bench about 3x slower: it sweeps every third length past SHORT_LINES.
     run("predstereo_sram_reader", __file__, sim, {"READ_LATENCY": latency, "ISSUE_AHEAD": issue_ahead, "ADDR_WIDTH": 10,
                                                  "STRIDE": 3 if sim == "icarus" else 1})
