@@ -142,9 +142,13 @@ module predstereo_datapath #(
   wire       tree_valid, tree_has_pixels, tree_last, tree_proto_error;
   wire [4:0] tree_pixels;
 
+  // The staged accumulators take the side band a clock before the sums
+  // (their SIDE_AHEAD) when a registered tree level leaves room for it.
+  localparam integer SIDE_AHEAD = (STAGED == 1 && TREE_LATENCY > 0) ? 1 : 0;
+
   predstereo_delay #(
       .WIDTH(9),
-      .DEPTH(TREE_LATENCY)
+      .DEPTH(TREE_LATENCY - SIDE_AHEAD)
   ) u_side (
       .clk     (clk),
       .rst     (rst),
@@ -163,7 +167,8 @@ module predstereo_datapath #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
       .LINE_WIDTH (SUM_WIDTH),
       .COUNT_WIDTH(COUNT_WIDTH),
-      .CLEARING   (1 - STAGED)
+      .CLEARING   (1 - STAGED),
+      .SIDE_AHEAD (SIDE_AHEAD)
   ) u_acc (
       .clk                (clk),
       .rst                (rst),

@@ -8,17 +8,25 @@
 // and a base (the snapshot is end minus base); CLEARING = 1 (area profile):
 // one stage, accumulators that restart at the handover. docs/TIMING.md says
 // why the speed profile's form looks as it does.
+// SIDE_AHEAD = 1 (staged form only): the side band (line_valid,
+// line_has_pixels, line_last, line_proto_error, line_pixels) arrives a clock
+// before the line's sums, so the count stage decides a line's skip a clock
+// early, into one register by the count, and only that register fans out
+// to the skip copies. The outputs are the same, clock for clock.
 `default_nettype none
 
 module predstereo_frame_acc #(
     parameter integer PIXEL_WIDTH = 24,  // width of N; more pixels is an overflow
     parameter integer LINE_WIDTH  = 13,  // width of one line's channel sum
     parameter integer COUNT_WIDTH = 5,   // width of one line's pixel and dark counts
-    parameter integer CLEARING    = 0    // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
+    parameter integer CLEARING    = 0,   // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
+    parameter integer SIDE_AHEAD  = 0    // 1: the side band comes a clock before the sums (CLEARING 0 only)
 ) (
     input  wire                      clk,
     input  wire                      rst,
-    // One decoded line per clock when line_valid.
+    // One decoded line per clock when line_valid; with SIDE_AHEAD the
+    // side band (valid, has_pixels, last, proto_error, pixels) is a clock
+    // ahead of the sums and dark counts.
     input  wire                      line_valid,
     input  wire                      line_has_pixels,   // line_valid and line_pixels != 0, a register upstream
     input  wire                      line_last,
@@ -51,6 +59,16 @@ module predstereo_frame_acc #(
     output wire                      snap_overflow
 );
 
+  generate
+    if (PIXEL_WIDTH <= COUNT_WIDTH) begin : g_bad_width
+      // past_top's split below needs bits between the line count and the top.
+      predstereo_parameter_error_PIXEL_WIDTH_must_exceed_COUNT_WIDTH u_error ();
+    end
+    if (SIDE_AHEAD != 0 && (SIDE_AHEAD != 1 || CLEARING != 0)) begin : g_bad_side
+      predstereo_parameter_error_SIDE_AHEAD_must_be_0_or_1_and_0_when_CLEARING u_error ();
+    end
+  endgenerate
+
   localparam integer SUM_WIDTH = PIXEL_WIDTH + 8;
   // Field order of the packed accumulator word, low to high:
   // N, L red, L green, L blue, L dark, R red, R green, R blue, R dark.
@@ -64,7 +82,13 @@ module predstereo_frame_acc #(
   reg  [PIXEL_WIDTH:0] raw_q;
   reg                  raw_overflow_q;
   wire [PIXEL_WIDTH:0] raw_next  = raw_q + {{(PIXEL_WIDTH+1-COUNT_WIDTH){1'b0}}, line_pixels};
-  wire                 past_top  = raw_next[PIXEL_WIDTH];
+  // past_top is raw_next's top bit, worked out without the full-width
+  // chain: a line adds less than 2^COUNT_WIDTH, so the top bit flips only
+  // when the low bits carry out and every bit between is 1. The skip
+  // decision then sits behind a COUNT_WIDTH-bit chain, not a 25-bit one.
+  wire [COUNT_WIDTH:0] low_sum   = {1'b0, raw_q[COUNT_WIDTH-1:0]} + {1'b0, line_pixels};
+  wire                 mid_ones  = &raw_q[PIXEL_WIDTH-1:COUNT_WIDTH];
+  wire                 past_top  = raw_q[PIXEL_WIDTH] ^ (low_sum[COUNT_WIDTH] & mid_ones);
   wire                 count_end = rst || (line_valid && line_last);
 
   always @(posedge clk) begin
@@ -83,12 +107,17 @@ module predstereo_frame_acc #(
     widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
   endfunction
 
+  // The side band as it lines up with the sums: a register here with
+  // SIDE_AHEAD, else the inputs.
+  wire                   sums_valid, sums_has_pixels, sums_last, sums_proto;
+  wire [COUNT_WIDTH-1:0] sums_pixels;
+
   // The line in the accumulators' field layout (its constant-zero upper
   // bits cost no flops).
   wire [TOTAL_WIDTH-1:0] line_in = {
       widen_count(line_r_dark), widen_sum(line_r_blue), widen_sum(line_r_green), widen_sum(line_r_red),
       widen_count(line_l_dark), widen_sum(line_l_blue), widen_sum(line_l_green), widen_sum(line_l_red),
-      widen_count(line_pixels)};
+      widen_count(sums_pixels)};
 
   // Fields of the packed word, low to high (see TOTAL_WIDTH).
   function integer field_lsb(input integer f);
@@ -118,24 +147,64 @@ module predstereo_frame_acc #(
       // A line is skipped (adds nothing) unless it has pixels and stays in
       // range; reset skips. The decision is held in copies, each for three
       // fields' addends, rather than one flop driving all 264 addend bits.
+      wire                   skip = rst || !line_has_pixels || raw_overflow_q || past_top;
+      wire                   skip_in;  // the skip of the line whose sums arrive now
       wire [SKIP_COPIES-1:0] skip_q;
       reg [TOTAL_WIDTH-1:0] line_word_q;
+      if (SIDE_AHEAD == 1) begin : g_ahead
+        // The count stage's decision lands in one register next to the
+        // count; the copies take it a clock later, with the sums.
+        reg                   skip_ahead_q;
+        reg                   side_valid_q, side_has_pixels_q, side_last_q, side_proto_q;
+        reg [COUNT_WIDTH-1:0] side_pixels_q;
+        always @(posedge clk) skip_ahead_q <= skip;
+        // The last stage of the side band's delay, moved here: reset like
+        // the stages before it.
+        always @(posedge clk) begin
+          if (rst) begin
+            side_valid_q      <= 1'b0;
+            side_has_pixels_q <= 1'b0;
+            side_last_q       <= 1'b0;
+            side_proto_q      <= 1'b0;
+            side_pixels_q     <= {COUNT_WIDTH{1'b0}};
+          end else begin
+            side_valid_q      <= line_valid;
+            side_has_pixels_q <= line_has_pixels;
+            side_last_q       <= line_last;
+            side_proto_q      <= line_proto_error;
+            side_pixels_q     <= line_pixels;
+          end
+        end
+        assign skip_in         = rst || skip_ahead_q;
+        assign sums_valid      = side_valid_q;
+        assign sums_has_pixels = side_has_pixels_q;
+        assign sums_last       = side_last_q;
+        assign sums_proto      = side_proto_q;
+        assign sums_pixels     = side_pixels_q;
+      end else begin : g_aligned
+        assign skip_in         = skip;
+        assign sums_valid      = line_valid;
+        assign sums_has_pixels = line_has_pixels;
+        assign sums_last       = line_last;
+        assign sums_proto      = line_proto_error;
+        assign sums_pixels     = line_pixels;
+      end
       always @(posedge clk) begin
         if (rst) taken_valid_q <= 1'b0;
-        else     taken_valid_q <= line_valid;
+        else     taken_valid_q <= sums_valid;
       end
       predstereo_copies #(
           .WIDTH (1),
           .COPIES(SKIP_COPIES)
       ) u_skip (
           .clk(clk),
-          .d  (rst || !line_has_pixels || raw_overflow_q || past_top),
+          .d  (skip_in),
           .q  (skip_q)
       );
       always @(posedge clk) begin
-        taken_has_pixels_q <= line_has_pixels;
-        taken_last_q  <= line_last;
-        taken_proto_q <= line_proto_error;
+        taken_has_pixels_q <= sums_has_pixels;
+        taken_last_q  <= sums_last;
+        taken_proto_q <= sums_proto;
         line_word_q   <= line_in;
       end
 
@@ -202,11 +271,16 @@ module predstereo_frame_acc #(
       // them. The next frame's first line arrives in the handover clock at
       // the earliest (the datapath holds the stream off while a finished
       // frame waits), and then adds to zero.
-      wire skip = !line_has_pixels || raw_overflow_q || past_top;
-      assign gate_valid    = line_valid;
-      assign gate_last     = line_last;
-      assign gate_proto    = line_proto_error;
-      assign gate_overflow = line_has_pixels && past_top;
+      assign sums_valid      = line_valid;
+      assign sums_has_pixels = line_has_pixels;
+      assign sums_last       = line_last;
+      assign sums_proto      = line_proto_error;
+      assign sums_pixels     = line_pixels;
+      wire skip = !sums_has_pixels || raw_overflow_q || past_top;
+      assign gate_valid    = sums_valid;
+      assign gate_last     = sums_last;
+      assign gate_proto    = sums_proto;
+      assign gate_overflow = sums_has_pixels && past_top;
       assign addend        = skip ? {TOTAL_WIDTH{1'b0}} : line_in;
       for (f = 0; f < FIELDS; f = f + 1) begin : g_field
         localparam integer LSB   = field_lsb(f);

@@ -1,7 +1,7 @@
-"""predstereo_frame_acc, both forms (staged running totals and clearing accumulators): random
-lines in, each frame's snapshot out at its handover, against a plain Python sum of the lines
-the count stage takes (a line is taken while N stays within PIXEL_WIDTH bits; the first one past
-it flags overflow, and so do the rest).
+"""predstereo_frame_acc, both forms (staged running totals, with the side band aligned or a clock
+ahead of the sums, and clearing accumulators): random lines in, each frame's snapshot out at its
+handover, against a plain Python sum of the lines the count stage takes (a line is taken while N
+stays within PIXEL_WIDTH bits; the first one past it flags overflow, and so do the rest).
 
 A model finaliser is busy for a random time after each start. The source keeps the datapath's
 rule: after a frame's last line, the next frame's first line waits for the handover (it may
@@ -56,12 +56,16 @@ def expected(frame: list[Line], width: int) -> dict[str, int | bool]:
             "proto": any(line.proto for line in frame), "overflow": overflow}
 
 
-def drive(dut: object, line: Line | None, last: bool = False) -> None:
+def drive_side(dut: object, line: Line | None, last: bool = False) -> None:
+    """The side band: with SIDE_AHEAD, a clock before the line's sums."""
     dut.line_valid.value = int(line is not None)
     dut.line_has_pixels.value = int(line is not None and line.pixels > 0)
     dut.line_last.value = int(last)
     dut.line_proto_error.value = int(line is not None and line.proto)
     dut.line_pixels.value = line.pixels if line else 0
+
+
+def drive_sums(dut: object, line: Line | None) -> None:
     for name, value in zip(CHANNELS, line.sums if line else [0] * 6, strict=True):
         getattr(dut, f"line_{name}").value = value
     dut.line_l_dark.value = line.dark[0] if line else 0
@@ -73,8 +77,10 @@ async def frames_match(dut: object) -> None:
     width = int(bench_params().get("PIXEL_WIDTH", 24))
     rng, seed = bench_rng(63)
     dut._log.info("seed %d", seed)
+    ahead = int(bench_params().get("SIDE_AHEAD", 0)) == 1
     dut.finaliser_busy.value = 0
-    drive(dut, None)
+    drive_side(dut, None)
+    drive_sums(dut, None)
     await start_clock_and_reset(dut)
     sizes = [1, 1, 2, 3, 60, 1, 120] + [int(rng.integers(1, 90)) for _ in range(30)]
     frames = [random_frame(rng, lines) for lines in sizes]
@@ -82,6 +88,7 @@ async def frames_match(dut: object) -> None:
     busy_left = 0
     queue = [(line, index == len(frame) - 1) for frame in frames for index, line in enumerate(frame)]
     waiting = False  # a last line went in and its frame has not been handed over yet
+    sums_line: Line | None = None  # with SIDE_AHEAD: the line whose side band went in a clock ago
     clock = 0
     while len(snapshots) < len(frames):
         clock += 1
@@ -97,12 +104,19 @@ async def frames_match(dut: object) -> None:
         busy_left = max(0, busy_left - 1)
         if handover:
             waiting = False
+        # With SIDE_AHEAD the line chosen now has its sums driven a clock later, so the first
+        # line after a frame's end arrives a clock after the handover at the earliest (the
+        # datapath bench covers arrival in the handover clock itself).
+        chosen: tuple[Line | None, bool] = (None, False)
         if queue and not waiting and rng.random() < 0.85:
-            line, last = queue.pop(0)
-            drive(dut, line, last)
-            waiting = last
+            chosen = queue.pop(0)
+            waiting = chosen[1]
+        drive_side(dut, *chosen)
+        if ahead:
+            drive_sums(dut, sums_line)
+            sums_line = chosen[0]
         else:
-            drive(dut, None)
+            drive_sums(dut, chosen[0])
         await FallingEdge(dut.clk)
     for index, (frame, got) in enumerate(zip(frames, snapshots, strict=True)):
         want = expected(frame, width)
@@ -114,7 +128,8 @@ async def frames_match(dut: object) -> None:
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("clearing", [0, 1])
+@pytest.mark.parametrize(("clearing", "side_ahead"), [(0, 0), (0, 1), (1, 0)])
 @pytest.mark.parametrize("width", [10, 24])
-def test_frame_acc(sim: str, clearing: int, width: int) -> None:
-    run("predstereo_frame_acc", __file__, sim, {"CLEARING": clearing, "PIXEL_WIDTH": width, "LINE_WIDTH": 13, "COUNT_WIDTH": 6})
+def test_frame_acc(sim: str, clearing: int, side_ahead: int, width: int) -> None:
+    run("predstereo_frame_acc", __file__, sim, {"CLEARING": clearing, "SIDE_AHEAD": side_ahead, "PIXEL_WIDTH": width,
+                                               "LINE_WIDTH": 13, "COUNT_WIDTH": 6})
