@@ -43,7 +43,9 @@ module predstereo_tree #(
   // `load` and `bank` are registered here in COPIES copies, each steering
   // a share of the ~1030 capture flops: one register could not reach them
   // all within a clock.
-  localparam integer COPIES = 8;  // 4 for the node words, 4 for the leaves
+  localparam integer NODE_COPIES = 4;                          // one per 8 node words (~200 flops each)
+  localparam integer LEAF_COPIES = 8;                          // one per 4 leaves (32 flops each, beside the far register file)
+  localparam integer COPIES      = NODE_COPIES + LEAF_COPIES;  // node copies first
   wire [COPIES-1:0]   load_q, bank_q;
   wire [2*COPIES-1:0] load_bank_copies;
   predstereo_copies #(
@@ -68,9 +70,9 @@ module predstereo_tree #(
   integer j;
   always @(posedge clk) begin
     for (j = 0; j < 32; j = j + 1) begin
-      if (load_q[4 + j/8])
-        leaves_q[j*LEAF_WIDTH +: LEAF_WIDTH] <= bank_q[4 + j/8] ? leaves_1[j*LEAF_WIDTH +: LEAF_WIDTH]
-                                                                 : leaves_0[j*LEAF_WIDTH +: LEAF_WIDTH];
+      if (load_q[NODE_COPIES + j/4])
+        leaves_q[j*LEAF_WIDTH +: LEAF_WIDTH] <= bank_q[NODE_COPIES + j/4] ? leaves_1[j*LEAF_WIDTH +: LEAF_WIDTH]
+                                                                           : leaves_0[j*LEAF_WIDTH +: LEAF_WIDTH];
     end
   end
 
