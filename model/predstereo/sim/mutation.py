@@ -218,6 +218,20 @@ MUTANTS: tuple[Mutant, ...] = (
         "a protocol error forgotten at the next line",
     ),
     Mutant(
+        "acc_skip_misaligned",
+        "predstereo_frame_acc.v",
+        "assign skip_in         = rst || skip_ahead_q;",
+        "assign skip_in         = skip;",
+        "speed profile: the skip decided a clock ahead applied to the line before",
+    ),
+    Mutant(
+        "acc_top_short_and",
+        "predstereo_frame_acc.v",
+        "wire                 mid_ones  = &raw_q[PIXEL_WIDTH-1:COUNT_WIDTH];",
+        "wire                 mid_ones  = &raw_q[PIXEL_WIDTH-2:COUNT_WIDTH];",
+        "the overflow test misses the count's top bit below the overflow bit",
+    ),
+    Mutant(
         "acc_overflow_reset",
         "predstereo_frame_acc.v",
         "if (count_end)                            raw_overflow_q <= 1'b0;",
