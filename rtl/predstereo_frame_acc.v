@@ -107,10 +107,19 @@ module predstereo_frame_acc #(
     widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
   endfunction
 
-  // The side band as it lines up with the sums: a register here with
-  // SIDE_AHEAD, else the inputs.
+  // The side band as it lines up with the sums: with SIDE_AHEAD, the last
+  // stage of its delay (reset like the stages before it), else the inputs.
   wire                   sums_valid, sums_has_pixels, sums_last, sums_proto;
   wire [COUNT_WIDTH-1:0] sums_pixels;
+  predstereo_delay #(
+      .WIDTH(4 + COUNT_WIDTH),
+      .DEPTH(SIDE_AHEAD)
+  ) u_side_last (
+      .clk     (clk),
+      .rst     (rst),
+      .in_bits ({line_valid, line_has_pixels, line_last, line_proto_error, line_pixels}),
+      .out_bits({sums_valid, sums_has_pixels, sums_last, sums_proto, sums_pixels})
+  );
 
   // The line in the accumulators' field layout (its constant-zero upper
   // bits cost no flops).
@@ -153,41 +162,13 @@ module predstereo_frame_acc #(
       reg [TOTAL_WIDTH-1:0] line_word_q;
       if (SIDE_AHEAD == 1) begin : g_ahead
         // The count stage's decision lands in one register next to the
-        // count; the copies take it a clock later, with the sums.
-        reg                   skip_ahead_q;
-        reg                   side_valid_q, side_has_pixels_q, side_last_q, side_proto_q;
-        reg [COUNT_WIDTH-1:0] side_pixels_q;
+        // count; the copies take it a clock later, with the sums. Not
+        // reset: its data is, and the clock after a reset skips too.
+        reg skip_ahead_q;
         always @(posedge clk) skip_ahead_q <= skip;
-        // The last stage of the side band's delay, moved here: reset like
-        // the stages before it.
-        always @(posedge clk) begin
-          if (rst) begin
-            side_valid_q      <= 1'b0;
-            side_has_pixels_q <= 1'b0;
-            side_last_q       <= 1'b0;
-            side_proto_q      <= 1'b0;
-            side_pixels_q     <= {COUNT_WIDTH{1'b0}};
-          end else begin
-            side_valid_q      <= line_valid;
-            side_has_pixels_q <= line_has_pixels;
-            side_last_q       <= line_last;
-            side_proto_q      <= line_proto_error;
-            side_pixels_q     <= line_pixels;
-          end
-        end
-        assign skip_in         = rst || skip_ahead_q;
-        assign sums_valid      = side_valid_q;
-        assign sums_has_pixels = side_has_pixels_q;
-        assign sums_last       = side_last_q;
-        assign sums_proto      = side_proto_q;
-        assign sums_pixels     = side_pixels_q;
+        assign skip_in = rst || skip_ahead_q;
       end else begin : g_aligned
-        assign skip_in         = skip;
-        assign sums_valid      = line_valid;
-        assign sums_has_pixels = line_has_pixels;
-        assign sums_last       = line_last;
-        assign sums_proto      = line_proto_error;
-        assign sums_pixels     = line_pixels;
+        assign skip_in = skip;
       end
       always @(posedge clk) begin
         if (rst) taken_valid_q <= 1'b0;
@@ -271,11 +252,6 @@ module predstereo_frame_acc #(
       // them. The next frame's first line arrives in the handover clock at
       // the earliest (the datapath holds the stream off while a finished
       // frame waits), and then adds to zero.
-      assign sums_valid      = line_valid;
-      assign sums_has_pixels = line_has_pixels;
-      assign sums_last       = line_last;
-      assign sums_proto      = line_proto_error;
-      assign sums_pixels     = line_pixels;
       wire skip = !sums_has_pixels || raw_overflow_q || past_top;
       assign gate_valid    = sums_valid;
       assign gate_last     = sums_last;

@@ -46,6 +46,8 @@ module predstereo_tree #(
   localparam integer NODE_COPIES = 4;                          // one per 8 node words (~200 flops each)
   localparam integer LEAF_COPIES = 8;                          // one per 4 leaves (32 flops each, beside the far register file)
   localparam integer COPIES      = NODE_COPIES + LEAF_COPIES;  // node copies first
+  localparam integer NODES_PER_COPY  = 32 / NODE_COPIES;        // slots, the 32nd unused
+  localparam integer LEAVES_PER_COPY = 32 / LEAF_COPIES;
   wire [COPIES-1:0]   load_q, bank_q;
   wire [2*COPIES-1:0] load_bank_copies;
   predstereo_copies #(
@@ -70,9 +72,10 @@ module predstereo_tree #(
   integer j;
   always @(posedge clk) begin
     for (j = 0; j < 32; j = j + 1) begin
-      if (load_q[NODE_COPIES + j/4])
-        leaves_q[j*LEAF_WIDTH +: LEAF_WIDTH] <= bank_q[NODE_COPIES + j/4] ? leaves_1[j*LEAF_WIDTH +: LEAF_WIDTH]
-                                                                           : leaves_0[j*LEAF_WIDTH +: LEAF_WIDTH];
+      if (load_q[NODE_COPIES + j/LEAVES_PER_COPY])
+        leaves_q[j*LEAF_WIDTH +: LEAF_WIDTH] <= bank_q[NODE_COPIES + j/LEAVES_PER_COPY]
+                                                    ? leaves_1[j*LEAF_WIDTH +: LEAF_WIDTH]
+                                                    : leaves_0[j*LEAF_WIDTH +: LEAF_WIDTH];
     end
   end
 
@@ -96,9 +99,9 @@ module predstereo_tree #(
       wire [4:0] select_0 = one_hot(nodes_0[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
       wire [4:0] select_1 = one_hot(nodes_1[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
       always @(posedge clk) begin
-        if (load_q[i/8]) begin
-          selects_q[i*5 +: 5] <= bank_q[i/8] ? select_1 : select_0;
-          thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank_q[i/8] ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
+        if (load_q[i/NODES_PER_COPY]) begin
+          selects_q[i*5 +: 5] <= bank_q[i/NODES_PER_COPY] ? select_1 : select_0;
+          thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank_q[i/NODES_PER_COPY] ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
                                                                         : nodes_0[i*NODE_WIDTH +: FEATURE_WIDTH];
         end
       end

@@ -220,8 +220,8 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "acc_skip_misaligned",
         "predstereo_frame_acc.v",
-        "assign skip_in         = rst || skip_ahead_q;",
-        "assign skip_in         = skip;",
+        "assign skip_in = rst || skip_ahead_q;",
+        "assign skip_in = skip;",
         "speed profile: the skip decided a clock ahead applied to the line before",
     ),
     Mutant(
