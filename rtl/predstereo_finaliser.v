@@ -154,10 +154,7 @@ module predstereo_finaliser #(
   );
 
   wire        wt_done;
-  // B = floor(sum / 2^20): the low 20 bits only feed carries inside the sum.
-  /* verilator lint_off UNUSEDSIGNAL */
-  wire [39:0] weighted_sum;
-  /* verilator lint_on UNUSEDSIGNAL */
+  wire [19:0] weighted_scaled;  // B = floor(weighted sum / 2^20)
   predstereo_weight u_weight (
       .clk    (clk),
       .rst    (rst),
@@ -166,7 +163,7 @@ module predstereo_finaliser #(
       .channel(sq_step_q[1:0] - 2'd1),
       .square (sq_square),
       .done   (wt_done),
-      .sum    (weighted_sum)
+      .scaled (weighted_scaled)
   );
 
   always @(posedge clk) begin
@@ -213,8 +210,8 @@ module predstereo_finaliser #(
     if (sq_done)  wt_step_q <= sq_step_q;
     if (to_dark_l_q) dark_share_l_q <= result_q;
     if (to_dark_r_q) dark_share_r_q <= result_q;
-    if (wt_done && wt_step_q == 3'd3) brightness_l_q <= weighted_sum[39:20];
-    if (wt_done && wt_step_q == 3'd7) brightness_r_q <= weighted_sum[39:20];
+    if (wt_done && wt_step_q == 3'd3) brightness_l_q <= weighted_scaled;
+    if (wt_done && wt_step_q == 3'd7) brightness_r_q <= weighted_scaled;
   end
 
   assign busy         = running_q;

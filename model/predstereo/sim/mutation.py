@@ -178,9 +178,16 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "divider_trial",
         "predstereo_divider.v",
-        "trial_q <= {1'b0, remainder_q} - {1'b0, operand_q};",
-        "trial_q <= {1'b0, remainder_q} - {1'b0, operand_q} - 1'b1;",
+        "trial_q <= shifted - {1'b0, divisor_q};",
+        "trial_q <= shifted - {1'b0, divisor_q} - 1'b1;",
         "the trial subtraction off by one",
+    ),
+    Mutant(
+        "divider_no_shift",
+        "predstereo_divider.v",
+        "remainder_q <= taken ? trial_q[DIVISOR_WIDTH-1:0] : shifted[DIVISOR_WIDTH-1:0];",
+        "remainder_q <= taken ? trial_q[DIVISOR_WIDTH-1:0] : remainder_q;",
+        "a step not taken does not bring the next dividend bit down",
     ),
     Mutant(
         "divider_count",
@@ -192,9 +199,16 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "weight_restart",
         "predstereo_weight.v",
-        "if (rst || (load && restart)) sum_q <= 40'd0;",
-        "if (rst) sum_q <= 40'd0;",
-        "the weighted sum never restarts",
+        "if (rst || (load && restart)) high_q <= 20'd0;",
+        "if (rst) high_q <= 20'd0;",
+        "the weighted sum's high half never restarts",
+    ),
+    Mutant(
+        "weight_carry_lost",
+        "predstereo_weight.v",
+        "high_q <= high_q + addend_q[39:20] + {19'd0, carry_q};",
+        "high_q <= high_q + addend_q[39:20];",
+        "the low half's carry never reaches the high half",
     ),
     Mutant(
         "weight_shift",
