@@ -49,7 +49,7 @@ EXPLAINED: tuple[tuple[str, str, str], ...] = (
      "a constant function, run only while elaborating (it sizes or places fields): no run-time code to reach"),
     ("toggle", r"_init\[",
      "a $readmemh reset image: constant after elaboration; its values reach the bank registers at each reset"),
-    ("toggle", r"sel_leaves_wide|\.index(_q)?$|upper_right|predstereo_regs.v pready|predstereo_top.v pready",
+    ("toggle", r"sel_leaves_wide|\.index(_q)?$|upper_right|predstereo_regs.v pready|predstereo_(sram_)?top.v pready",
      "constant by construction: a leaf index's upper bits are its subtree's place in the tree, widened 1-bit leaves "
      "have zero upper bits, pready is tied high"),
     ("toggle", r"l_dark$|r_dark$|adder_tree.v g_level",
@@ -72,6 +72,13 @@ EXPLAINED: tuple[tuple[str, str, str], ...] = (
     ("toggle", r"predstereo_sram_(reader|regs|top).v .*(lines|to_issue_q|addr|base)",
      "SRAM frame lengths and addresses beyond the benches' (up to 300 lines in ADDR_WIDTH 10, 12 or 20 bits): the "
      "counters' and registers' upper bits"),
+    ("toggle", r"predstereo_sram_reader.v (g_if_tready\[0\]\.pops|g_ring\.filled|g_ring\.filled_before)$",
+     "constant by construction: the reader's next state for tready 0 pops nothing, and the fill thermometer's padding "
+     "bits (the place behind the last, the one before the first) are fixed"),
+    ("toggle", r"predstereo_sram_reader.v (g_if_tready\[[01]\]\.)?(held|outstanding)_(then|if_ready|if_stall)$|"
+               r"predstereo_sram_reader.v g_ring\.filled_if_ready$",
+     "the reader's 3-bit held and outstanding counts at 4 (their top bit) and a full ring's last place: READ_LATENCY 1 "
+     "has three entries, so never; READ_LATENCY 2 has four, which the benches' sink never holds off long enough to fill"),
     ("toggle", r"predstereo_sram_reader.v .*(skid_1|take_1|from_1|steer)",
      "a READ_LATENCY 1 build has one skid entry: the second entry's word reads 0 and its steering bits are constant"),
     ("toggle", r"predstereo_top.v (overflow|overflow_q)$",
