@@ -56,7 +56,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_line_stats.v": ((DATAPATH,), ()),
     "predstereo_squarer.v": (("tb/squarer",), ("squarer.mul", "squarer.control")),
     "predstereo_divider.v": (("tb/divider",), ("divider.free_d4q4", "divider.control")),
-    "predstereo_weight.v": ((DATAPATH,), ()),
+    "predstereo_weight.v": (("tb/weight/test_weight.py::test_weight[verilator]", DATAPATH), ()),
     "predstereo_frame_acc.v": (("tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-1-verilator]",
                                 "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-0-verilator]",
                                 "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-1-0-verilator]",
@@ -209,6 +209,13 @@ MUTANTS: tuple[Mutant, ...] = (
         "high_q <= high_q + addend_q[39:20] + {19'd0, carry_q};",
         "high_q <= high_q + addend_q[39:20];",
         "the low half's carry never reaches the high half",
+    ),
+    Mutant(
+        "weight_final_carry",
+        "predstereo_weight.v",
+        "assign scaled = high_q + {19'd0, carry_q};",
+        "assign scaled = high_q;",
+        "the carry of the last add left out of the result (unseen by the finaliser: blue's bit 7 is 0)",
     ),
     Mutant(
         "weight_shift",
