@@ -46,9 +46,9 @@ module predstereo_divider #(
   // Step k (k = 1 .. QUOTIENT_WIDTH) brings down dividend bit
   // QUOTIENT_WIDTH - k: r' = 2 r + bit, which is below twice the divisor,
   // so r' - D lies in [-D, D) and DIVISOR_WIDTH + 1 bits hold it with its
-  // sign on top. The step is taken
-  // (its quotient bit is 1) when r' - D is not negative; either way the
-  // new remainder is below D and fits DIVISOR_WIDTH bits.
+  // sign on top. The step is taken (its quotient bit is 1) when r' - D is
+  // not negative; either way the new remainder is below D and fits
+  // DIVISOR_WIDTH bits.
   genvar lane;
   generate
     for (lane = 0; lane < 2; lane = lane + 1) begin : g_lane

@@ -5,8 +5,7 @@ from __future__ import annotations
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import FallingEdge
-from predstereo.sim.bench import bench_params, cycle, start_clock_and_reset
+from predstereo.sim.bench import bench_params, clock_checking_done, cycle, start_clock_and_reset
 from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from tb_support import run
@@ -46,20 +45,10 @@ async def quotients_match(dut: object) -> None:
     # apart do exactly that; the finaliser's quotient_width + 1 and a wider
     # gap leave a lane idle for one clock or more.
     quotients: dict[int, int] = {}
+    idle = {"start": 0, "dividend": 0, "divisor": 0}
 
     async def clock_until(when: int) -> None:
-        while True:
-            now = cycle()
-            assert int(dut.done.value) == (now in quotients), f"done wrong in clock {now}"
-            if now in quotients:
-                assert int(dut.quotient.value) == quotients[now], \
-                    f"quotient {int(dut.quotient.value)} != {quotients[now]} in clock {now}"
-            if now >= when:
-                return
-            await FallingEdge(dut.clk)
-            dut.start.value = 0
-            dut.dividend.value = 0
-            dut.divisor.value = 0
+        await clock_checking_done(dut, when, quotients, "quotient", idle)
 
     pairs = operand_pairs(rng, divisor_width, quotient_width)
     started = cycle()

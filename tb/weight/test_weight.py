@@ -8,10 +8,9 @@ from __future__ import annotations
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import FallingEdge
 from predstereo.constants import BRIGHTNESS_SHIFT, WEIGHT_B, WEIGHT_G, WEIGHT_R
 from predstereo.features import brightness_from_means
-from predstereo.sim.bench import cycle, start_clock_and_reset
+from predstereo.sim.bench import clock_checking_done, cycle, start_clock_and_reset
 from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from tb_support import run
@@ -48,20 +47,10 @@ async def sums_match(dut: object) -> None:
     await start_clock_and_reset(dut)
     expected: dict[int, int] = {}  # done clock -> scaled
     golden_checked = 0
+    idle = {"load": 0, "restart": 0, "square": 0}
 
     async def clock_until(when: int) -> None:
-        while True:
-            now = cycle()
-            assert int(dut.done.value) == (now in expected), f"done wrong in clock {now}"
-            if now in expected:
-                assert int(dut.scaled.value) == expected[now], \
-                    f"scaled {int(dut.scaled.value)} != {expected[now]} in clock {now}"
-            if now >= when:
-                return
-            await FallingEdge(dut.clk)
-            dut.load.value = 0
-            dut.restart.value = 0
-            dut.square.value = 0
+        await clock_checking_done(dut, when, expected, "scaled", idle)
 
     when = cycle()
     for group in groups(rng):

@@ -49,3 +49,21 @@ async def start_clock_and_reset(dut: SimHandleBase, reset_cycles: int = 3) -> No
             await FallingEdge(dut.clk)
         dut.rst.value = 0
     await FallingEdge(dut.clk)
+
+
+async def clock_checking_done(dut: SimHandleBase, until: int, expected: dict[int, int], output: str,
+                              idle: dict[str, int]) -> None:
+    """Clock on to cycle `until`, checking in every clock on the way that `done` is high exactly in the
+    clocks `expected` names and that `output` then holds the value it gives; after each falling edge the
+    inputs in `idle` go back to rest (a start or load counts in its own clock only)."""
+    while True:
+        now = cycle()
+        assert int(dut.done.value) == (now in expected), f"done wrong in clock {now}"
+        if now in expected:
+            got = int(getattr(dut, output).value)
+            assert got == expected[now], f"{output} {got} != {expected[now]} in clock {now}"
+        if now >= until:
+            return
+        await FallingEdge(dut.clk)
+        for name, value in idle.items():
+            getattr(dut, name).value = value
