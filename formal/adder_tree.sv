@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_adder_tree, as predstereo_line_stats instantiates
 // it (21 operands, 8-bit channel bytes or 1-bit dark flags, a PIPE_MASK),
 // gives the plain sum of its operands LATENCY clocks later, LATENCY being

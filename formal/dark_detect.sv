@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_dark_detect against SPEC section 1.4, written the
 // way SPEC states it: a pixel is dark when r, g and b are all <= 15 (here on
 // whole bytes; the block only sees the upper nibbles), and an invalid slot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_divider. Each lane's quotient is
 // floor(dividend / divisor) and `done` is high exactly 2 QUOTIENT_WIDTH + 1
 // clocks after its start, whatever the other lane does, for every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_finaliser's run takes the same RUN clocks
 // whatever came before. A start taken while idle gives `done` exactly RUN
 // clocks later and in no other clock; `busy` is high exactly in the clocks

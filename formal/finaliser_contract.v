@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contract that formal/finaliser.sby proves of predstereo_finaliser,
 // as a module with its ports: a start taken while idle gives `done`
 // exactly RUN clocks later and nowhere else, busy high in between, and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_predictor's control, either tree. For any start
 // pattern its contract allows (no start while busy, none in reset),
 // `valid` is high in exactly the clocks LATENCY after a start (20 for the

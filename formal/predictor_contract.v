@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contract that formal/predictor.sby proves of predstereo_predictor,
 // as a module with its ports: `valid` exactly LATENCY clocks after each
 // start and never else, `busy` high while one is under way, results free.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal model of predstereo_product_rom for the squarer's LUT proof: the
 // same ports and registered read, with a * b computed instead of looked up.
 // The solver cannot follow a 16-bit address through a 65536-entry table;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_squarer gives operand * operand, for every
 // 16-bit operand, in the clock `done` rises, LATENCY + 1 = 20 clocks after
 // the start; `done` rises then and only then; the square holds until the

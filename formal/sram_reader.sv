@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_sram_reader (SPEC section 7) against an SRAM
 // whose two ports answer READ_LATENCY clocks after an enable with the line
 // {zeros, address} and with free bits in every other clock. From any state,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: end to end, every frame predstereo_top takes gives exactly
 // one result_valid, in order, no later than BOUND clocks after its last
 // beat's handshake, whatever came before: any stream, any APB traffic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: protocol properties of predstereo_top that hold clock by
 // clock, from any state: `rst` is high in the first clock and free after
 // that, every other input is free every clock (formal/top_protocol.sby also

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formal check: predstereo_tree against a reference walk of SPEC section 4,
 // for any contents of both banks (free constants), any features and label
 // (free every clock) and any load pattern that keeps a captured bank for

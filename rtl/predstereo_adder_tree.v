@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Binary adder tree: sums N_INPUTS unsigned operands in one pass.
 // Level l holds ceil(N_INPUTS / 2^l) partial sums, each one bit wider than
 // the level below, so no sum can overflow and no bit is wasted. An odd

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fan-out copy register: COPIES registered copies of one signal, each
 // to drive a share of a wide fan-out that one flop could not reach within
 // a clock on an FPGA (docs/TIMING.md). `keep` on the flops' process (on

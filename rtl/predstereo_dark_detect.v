@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Dark-pixel detector: a pixel is dark when r, g and b are all <= 15, which
 // is exactly "the upper nibbles of the three channels OR to zero" - no
 // comparators, and the lower nibbles never reach this block. Invalid slots

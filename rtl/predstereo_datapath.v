@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PredStereo feature datapath: an AXI4-Stream of 128-byte beats in, the four
 // features of SPEC section 3, N and the error flags out with a valid pulse.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A DEPTH-stage shift register: carries side-band bits beside a pipeline so
 // they arrive with the data they describe. DEPTH 0 is a wire.
 `default_nettype none

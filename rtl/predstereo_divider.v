@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Two restoring dividers (lanes), one quotient bit per two clocks each, so
 // two divisions overlap. Each divides a (DIVISOR_WIDTH + QUOTIENT_WIDTH)-bit
 // dividend whose upper DIVISOR_WIDTH bits are below the divisor, so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame finaliser: turns a frame's sums into the four features of SPEC
 // section 3 with one shared divider, one squarer and one multiply-free MAC.
 //

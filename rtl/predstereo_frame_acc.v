@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame accumulators and the snapshot the finaliser reads (SPEC section 6's
 // double buffer): the sums, N and the error flags of each frame, a line a
 // clock. A line is taken while N stays within PIXEL_WIDTH bits; the first

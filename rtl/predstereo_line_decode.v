@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ISP line interface checks (SPEC section 2): decodes the two status bytes
 // of a beat, flags protocol errors and says which pixel slots are valid.
 // The checks are split around one register: before it, each partial test

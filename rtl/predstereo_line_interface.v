@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ISP line interface (the paper's block 1, SPEC section 2): the stream
 // of 128-byte beats in, one decoded line a clock out (the two images' pixel
 // bytes, the slot masks, the valid-pixel count, the protocol-error flag),

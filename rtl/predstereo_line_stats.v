@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-image line statistics: the three channel sums and the dark-pixel count
 // of the valid slots of one 64-byte line, through four adder trees (three
 // byte trees and one popcount tree) that share one pipeline schedule.

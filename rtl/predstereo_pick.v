@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A 2:1 multiplexer for a select that arrives late: the sink's tready,
 // picking between two next values worked out beforehand from registers.
 // It is a module of its own so that an FPGA flow can keep it as a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Selection and confidence predictor: one tree, two passes, two banks.
 // Pass 1 runs the tree on the selection bank and gives the label; pass 2
 // runs the same tree on the confidence bank, with the label as feature 4,

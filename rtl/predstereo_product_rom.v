@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 65536 x 16-bit product table of the paper's squarer: entry {a, b}
 // holds a * b for two bytes. The read is registered so that FPGA tools map
 // it to block RAM and ASIC flows to a ROM macro.

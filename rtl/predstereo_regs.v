@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // APB3 register file of SPEC section 5. One-clock accesses (pready is
 // always high); unmapped or unaligned addresses read 0 and raise pslverr;
 // writes to read-only registers are ignored. Tree registers reset to the

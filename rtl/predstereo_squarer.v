@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 16-bit squarer, the same latency in every mode so that builds are
 // interchangeable clock for clock:
 //   "LUT"    the paper's scheme: three lookups of the 8x8-bit product table,

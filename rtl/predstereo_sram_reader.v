@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ISP-side SRAM reader of SPEC section 7: on `start` it reads `lines`
 // lines from each of the two read ports of a dual-ported SRAM, line k from
 // left_base + k and right_base + k, and hands them on as the beats of

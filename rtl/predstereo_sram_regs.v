@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registers predstereo_sram_top adds to SPEC section 5's map (SPEC
 // section 7): the frame's SRAM bases and length, CTRL bit 3 (start) and
 // STATUS bits 4 (reader busy) and 5 (start ignored while busy).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // predstereo_top with the ISP-side SRAM reader in front of its stream input
 // (SPEC section 7): for a host whose frames sit in a dual-ported line SRAM,
 // the paper's case, rather than arriving as a stream.

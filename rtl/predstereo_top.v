@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PredStereo hardware predictor: pixel stream in, APB3 configuration and
 // status, one result per frame out.
 //

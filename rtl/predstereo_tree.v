@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The depth-5 decision tree of SPEC section 4, as the paper builds it: 31
 // node comparators working in parallel feed a multiplexer tree that picks
 // one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and

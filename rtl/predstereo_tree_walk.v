@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The depth-5 decision tree of SPEC section 4 as a walk, the area
 // profile's tree: one comparator visits the root and then one node per
 // depth, a clock each, reading each node word straight from the bank

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Weighted sum of the three squared channel means, 62 m_r^2 + 177 m_g^2 +
 // 17 m_b^2, as shift-and-add: each square is added once per set bit of its
 // weight (0.241, 0.691 and 0.068 times 256, rounded: 62, 177, 17; they sum

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Regenerates rtl/init/product8x8.mem, the squarer's 65536-entry product table."""
 
 from predstereo.paths import PRODUCT_MEM

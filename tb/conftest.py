@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Makes tb/tb_support.py importable from every bench folder."""
 
 import sys

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The pytest side of every bench: parameters in, one simulator run per parameter set."""
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import pytest
 from predstereo.paths import PRODUCT_MEM
 from predstereo.sim.bench import PARAMS_ENV
 from predstereo.sim.runner import run_bench
+from predstereo.toolcheck import missing_icarus
 
 # Both simulators, the Icarus run only in `make test-all` (-m slow): for variants whose
 # Icarus run adds little to the Verilator one.
@@ -37,6 +39,8 @@ def bench_parameters(**params: Any) -> dict[str, Any]:
 
 def run(toplevel: str, bench_file: str, sim: str, params: dict[str, Any] | None = None,
         testcase: Sequence[str] | None = None) -> None:
+    if sim == "icarus" and missing_icarus() is not None:
+        pytest.skip(str(missing_icarus()))
     params = dict(params or {})
     rtl_params = {k: v for k, v in params.items() if k not in BENCH_ONLY}
     bench = Path(bench_file)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The `predstereo` command line. Bad input ends in one line on stderr and exit status 2."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Numbers fixed by SPEC.md; every other module takes them from here."""
 
 from typing import Final

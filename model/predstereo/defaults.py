@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The embedded default data: the Middlebury 2014 motorcycle pair bundled with scikit-image."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """From fitted scikit-learn trees to the hardware's tree registers.
 
 The selection predictor is a two-class `DecisionTreeClassifier` on

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The integer features of SPEC section 3, bit-exact with the RTL.
 
 Two entry points compute them: `pair_features` straight from two images, and

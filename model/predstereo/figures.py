@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Matplotlib for the report figures: the non-interactive backend, and one way to write a figure."""
 
 from __future__ import annotations

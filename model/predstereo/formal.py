@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`make formal`: the SymbiYosys proofs in formal/, and a pass/fail table with seconds per proof.
 
     python -m predstereo.formal [--quick] [--list] [NAME ...]

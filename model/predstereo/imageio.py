@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Loading stereo images with OpenCV and refusing what the hardware cannot take."""
 
 from __future__ import annotations

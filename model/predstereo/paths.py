@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Where the project's hardware files live (the package is installed editable from the repo)."""
 
 from __future__ import annotations
@@ -10,6 +11,17 @@ RTL_DIR = REPO_ROOT / "rtl"
 INIT_DIR = RTL_DIR / "init"
 PRODUCT_MEM = INIT_DIR / "product8x8.mem"
 BUILD_DIR = REPO_ROOT / "build"
+
+# The CNN's disparity maps take an hour to recompute, so they live outside
+# build/ (which `make clean` deletes): $PREDSTEREO_CACHE, else the user's cache folder.
+CACHE_ENV = "PREDSTEREO_CACHE"
+
+
+def disparity_cache_dir() -> Path:
+    if os.environ.get(CACHE_ENV):
+        return Path(os.environ[CACHE_ENV])
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return base / "predstereo" / "disparity"
 
 
 # Set to a folder, the simulations read their RTL from there (the mutation check's mutants).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The predictor's two passes, as the hardware runs them, vectorised over frames."""
 
 from __future__ import annotations

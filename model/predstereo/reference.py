@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The paper's float definitions of the two features, as an independent check.
 
 Perceived brightness is sqrt(0.241 r^2 + 0.691 g^2 + 0.068 b^2) of the channel

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Register map of SPEC sections 5 and 7: the one source of the addresses.
 
 REGISTERS lists section 5's in SPEC order; SRAM_REGISTERS lists what

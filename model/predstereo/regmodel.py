@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A model of the register file's configuration: what a write does to the trees and CONF_MIN."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The 65536-entry 8x8-bit product table and the three-lookup squarer it serves.
 
 Entry {a, b} (a the high address byte) holds a * b. A 16-bit A = {AH, AL}

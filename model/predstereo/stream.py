@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Packing a stereo pair into the 128-byte beats of SPEC section 2.
 
 A beat holds one 64-byte line of each image: 21 R bytes, 21 G bytes, 21 B

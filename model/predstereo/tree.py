@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Decision trees as the hardware holds them (SPEC section 4).
 
 `PlainTree` keeps a fitted scikit-learn tree as plain arrays (feature,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The four `$readmemh` tree files and their manifest (SPEC section 4)."""
 
 from __future__ import annotations

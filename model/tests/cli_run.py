@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Runs the `predstereo` command line as a user would, in a subprocess."""
 
 from __future__ import annotations

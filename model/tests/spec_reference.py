@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A plain, line-by-line reading of SPEC sections 2 and 3 in pure Python.
 
 It shares nothing with the vectorised golden model, so the two can check

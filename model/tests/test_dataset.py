@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The labelled dataset: error metric, disparity files, augmentation, sources, algorithms, rebuild."""
 
 from __future__ import annotations
@@ -186,3 +187,15 @@ def test_dataset_cli_with_precomputed_maps(tmp_path: Path) -> None:
     rows = out.read_text().splitlines()
     assert len(rows) == 3 and rows[1].split(",")[rows[0].split(",").index("err_a")] == "0.0"
     assert [r.split(",")[rows[0].split(",").index("scene")] for r in rows[1:]] == ["000000", "000001"]
+
+
+def test_disparity_cache_lives_outside_build(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """`make clean` deletes build/; an hour of CNN maps must survive it."""
+    from predstereo.paths import BUILD_DIR, CACHE_ENV, disparity_cache_dir
+
+    monkeypatch.delenv(CACHE_ENV, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert disparity_cache_dir() == tmp_path / "xdg" / "predstereo" / "disparity"
+    assert BUILD_DIR not in disparity_cache_dir().parents
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path / "mine"))
+    assert disparity_cache_dir() == tmp_path / "mine"

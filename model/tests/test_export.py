@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The exported tree decides exactly as scikit-learn's predict on integer inputs, and bad trees are refused."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The integer features: image path = stream path = a pure-Python reading of
 SPEC, and close to the paper's float definitions within stated bounds."""
 

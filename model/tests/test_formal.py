@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The formal proofs of formal/ (predstereo.formal): the quick ones here, the rest with -m slow;
 and mutants: a broken reference and broken RTL lines must make a proof fail."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The end-to-end latency proof's constants (formal/*.sby, the contracts) are the timing
 model's (predstereo.sim.timing), and the bound it proves is within SPEC's."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Layers point one way: commands/ is the command line, and nothing below it imports from it
 (the benches and the library use predstereo.sim, predstereo.perf and the model modules)."""
 

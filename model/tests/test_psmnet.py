@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """PSMNet with the real checkpoint, and rebuilding rows of the committed table from scratch (needs make cnn)."""
 
 from __future__ import annotations

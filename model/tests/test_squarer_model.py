@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The product table and the three-lookup squarer model."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The beat layout of SPEC section 2."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Training reproduces the shipped trees; the experiments produce the paper's tables from the committed data,
 on held-out scenes, with nothing of a test scene in its training folds."""
 
@@ -37,6 +38,22 @@ def test_make_train_reproduces_the_shipped_trees_byte_for_byte(tmp_path: Path) -
     for name in (*FILES, MANIFEST):
         assert (tmp_path / name).read_bytes() == (INIT_DIR / name).read_bytes(), f"{name} differs from rtl/init"
     assert manifest["hyper_parameters"]["chosen_by"].startswith("leave-one-scene-out")
+
+
+def test_train_on_the_freely_usable_scenes_alone(tmp_path: Path) -> None:
+    """`make train SCENES=free`: trees that never saw a KITTI (non-commercial) frame."""
+    from predstereo.dataset.licences import free_scenes
+
+    free = free_scenes()
+    assert "motorcycle" in free and not any(name.startswith("kitti") for name in free)
+    table = load_table(TABLE)
+    samples = int(np.isin(table.scenes, sorted(free)).sum())
+    scenes = len(free & set(table.scene_names))
+    manifest = train(TABLE, tmp_path, scenes="free")
+    assert manifest["scenes"] == "free"
+    assert manifest["training_data"].startswith(f"default.csv (freely usable scenes only): {samples} samples of {scenes} scenes")
+    done = predstereo("train", "--table", str(TABLE))
+    assert done.returncode == 2 and "--out" in done.stderr and "Traceback" not in done.stderr
 
 
 @pytest.fixture(scope="module")

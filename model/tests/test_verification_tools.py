@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The verification flows' own machinery: mutants that still apply, the mutation
 harness killing one, and the coverage flow on one small bench."""
 
@@ -12,6 +13,7 @@ import pytest
 from predstereo.paths import REPO_ROOT, RTL_DIR
 from predstereo.sim import coverage, mutation
 from predstereo.sim.runner import COVERAGE_ENV
+from predstereo.toolcheck import missing_coverage_tools
 
 
 @pytest.mark.parametrize("mutant", mutation.MUTANTS, ids=[m.name for m in mutation.MUTANTS])
@@ -49,8 +51,7 @@ def test_coverage_record_parsing(tmp_path: Path):
     assert [h.name for h in summary.holes] == ["dark[1]:0->1"]
 
 
-@pytest.mark.skipif(coverage.shutil.which("verilator_coverage", path=coverage.SYSTEM_PATH) is None,
-                    reason=f"verilator_coverage missing ({coverage.INSTALL_HINT})")
+@pytest.mark.skipif(missing_coverage_tools() is not None, reason=str(missing_coverage_tools()))
 def test_coverage_of_one_bench(tmp_path: Path):
     """A coverage build of the register-file bench writes data that verilator_coverage merges and this module reads."""
     env = dict(os.environ, **{COVERAGE_ENV: str(tmp_path / "data")})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_adder_tree (byte trees and the popcount tree) against Python sums."""
 
 from __future__ import annotations

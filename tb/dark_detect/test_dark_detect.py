@@ -1,4 +1,5 @@
-"""predstereo_dark_detect over every combination of the three upper nibbles."""
+# SPDX-License-Identifier: Apache-2.0
+"""predstereo_dark_detect over every combination of the three upper nibbles, and dark pixels under random slot masks."""
 
 from __future__ import annotations
 
@@ -28,14 +29,43 @@ async def every_upper_nibble_combination(dut: object) -> None:
     for start in range(0, padded, PIXELS_PER_LINE):
         idx = np.arange(start, start + PIXELS_PER_LINE) % combos.size
         valid = rng.integers(0, 2, PIXELS_PER_LINE) if start % 2 else np.ones(PIXELS_PER_LINE, np.int64)
-        dut.red_upper.value = pack_nibbles(red[idx])
-        dut.green_upper.value = pack_nibbles(green[idx])
-        dut.blue_upper.value = pack_nibbles(blue[idx])
-        dut.slot_valid.value = int("".join(str(int(v)) for v in valid[::-1]), 2)
+        drive(dut, red[idx], green[idx], blue[idx], valid)
         await Timer(1, "ns")
         got = int(dut.dark.value)
         expected = sum(1 << i for i in range(PIXELS_PER_LINE) if dark_ref[idx[i]] and valid[i])
         assert got == expected, f"combinations {idx[0]}..: {got:021b} != {expected:021b}"
+
+
+def drive(dut: object, red: np.ndarray, green: np.ndarray, blue: np.ndarray, valid: np.ndarray) -> None:
+    dut.red_upper.value = pack_nibbles(red)
+    dut.green_upper.value = pack_nibbles(green)
+    dut.blue_upper.value = pack_nibbles(blue)
+    dut.slot_valid.value = pack_bits(valid)
+
+
+def pack_bits(values: np.ndarray) -> int:
+    return sum(int(v) << i for i, v in enumerate(values.tolist()))
+
+
+@cocotb.test(timeout_time=50, timeout_unit="ms")
+async def dark_pixels_under_random_masks(dut: object) -> None:
+    """Half the slots dark, any slot invalid: a dark pixel in an invalid slot must not count."""
+    rng, _ = bench_rng(32)
+    lines, dark_in_invalid = 2000, 0
+    for _ in range(lines):
+        dark = rng.integers(0, 2, PIXELS_PER_LINE).astype(bool)
+        # A bright pixel has at least one nonzero upper nibble, in one channel or several.
+        nibbles = rng.integers(0, 16, (3, PIXELS_PER_LINE))
+        nibbles[rng.integers(0, 3, PIXELS_PER_LINE), np.arange(PIXELS_PER_LINE)] |= rng.integers(1, 16, PIXELS_PER_LINE)
+        nibbles[:, dark] = 0
+        valid = rng.random(PIXELS_PER_LINE) < rng.random()
+        drive(dut, nibbles[0], nibbles[1], nibbles[2], valid)
+        await Timer(1, "ns")
+        dark_in_invalid += int((dark & ~valid).sum())
+        expected = pack_bits(dark & valid)
+        got = int(dut.dark.value)
+        assert got == expected, f"dark {pack_bits(dark):021b} valid {pack_bits(valid):021b}: {got:021b} != {expected:021b}"
+    assert dark_in_invalid > lines, "the stimulus must put dark pixels in invalid slots"
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Regression of predstereo_datapath against the golden model, bit for bit."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_divider (two lanes) on random and edge operands against Python's integer division."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_finaliser: frame sums in, the four features out, against the golden model's
 integer formulas (predstereo.features), for random and extreme sums, N = 0 and N = 2^24 - 1.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_frame_acc, both forms (staged running totals, with the side band aligned or a clock
 ahead of the sums, and clearing accumulators): random lines in, each frame's snapshot out at its
 handover, against a plain Python sum of the lines the count stage takes (a line is taken while N

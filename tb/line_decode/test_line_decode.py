@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_line_decode: every pair of status bytes' counts and EOF bits, with and without tlast,
 one status a clock, each checked the clock after; every copy of each slot mask from the count that
 reached next_count a clock before its status (row i + 1 is driven beside row i's status, so a mask

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_predictor, both tree forms: the two passes on random banks against the golden
 model's predict() (label, confidence, low_conf), with CONF_MIN on both sides of the confidence.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_regs: reset values, read-back, W1C, soft reset, pslverr, irq."""
 
 from __future__ import annotations

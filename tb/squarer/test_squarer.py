@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_squarer, every mode, against the product-table model and a**2: every 3rd input
 and 0xFFFF on Verilator, every 7th on Icarus (slower per clock), all 65536 with -m slow. Both
 strides are coprime with 256, so every value of each byte is met; the proofs of formal/squarer.sby

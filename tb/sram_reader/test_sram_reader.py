@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_sram_reader against a dual-port SRAM model (predstereo.sim.sram) of both read
 latencies: every frame length from 0 to 300 lines, bases anywhere (a third of the frames
 cross the address wrap), sink back-pressure from none to heavy, extra starts while busy

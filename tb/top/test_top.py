@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_top in a pyuvm environment: random traffic and reprogramming,
 protocol errors, soft reset mid-frame, sustained throughput, and tree writes
 landing at each clock around the predictor's two sampling edges."""
@@ -18,6 +19,7 @@ from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, wi
 from predstereo.sim.top import tree_writes
 from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead, sram_top_parameters, top_parameters
 from predstereo.stream import Stream, pack_pair
+from predstereo.toolcheck import missing_synth
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
@@ -518,6 +520,7 @@ def test_top_overflow() -> None:
     run("predstereo_top", __file__, "verilator", {**top_parameters("LUT"), "SLOW_TOP": 1}, testcase=["OverflowTest"])
 
 
+@pytest.mark.skipif(missing_synth() is not None, reason=str(missing_synth()))
 def test_top_gate_level_short() -> None:
     """Two tests of the regression on the synthesized netlist (make gls runs all of them on both simulators)."""
     tests, failed = run_gate_level("verilator", ["ProtocolErrorTest", "LabelFeatureTest"])
@@ -525,6 +528,7 @@ def test_top_gate_level_short() -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.skipif(missing_synth() is not None, reason=str(missing_synth()))
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top_gate_level(sim: str) -> None:
     tests, failed = run_gate_level(sim)

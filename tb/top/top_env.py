@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """pyuvm environment for predstereo_top, after pyuvm's TinyALU example.
 
 Sequence items (frames and register accesses) go through two sequencers to

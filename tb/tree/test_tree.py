@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn.
 
 The tree is a 9-stage pipeline with two banks: each check loads one tree into

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_tree_walk, the area profile's tree: random trees and boundary vectors; RTL = model = scikit-learn.
 
 Each pass starts on a random bank while the other bank holds a different tree, which is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """predstereo_weight, the bit-serial weighting, against the golden model's brightness and plain
 integer sums. The finaliser only reads `scaled` after a blue square (red, green, blue in turn);
 this bench also takes the channels in any order and reads every partial sum, so the high half's

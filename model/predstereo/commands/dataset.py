@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo dataset build`: the labelled table of frames, errors and features."""
 
 from __future__ import annotations
@@ -5,9 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..paths import BUILD_DIR
-
-DEFAULT_CACHE = BUILD_DIR / "cache" / "disparity"
+from ..paths import CACHE_ENV, disparity_cache_dir
 
 
 def register(commands: argparse._SubParsersAction) -> None:
@@ -21,7 +20,8 @@ def register(commands: argparse._SubParsersAction) -> None:
     build.add_argument("--seeds", type=int, default=None,
                        help="seeds per augmentation group and base pair (default: 3 for default, 1 otherwise)")
     build.add_argument("--limit", type=int, default=None, help="only the first N samples")
-    build.add_argument("--cache", type=Path, default=DEFAULT_CACHE, help=f"disparity cache folder (default: {DEFAULT_CACHE})")
+    build.add_argument("--cache", type=Path, default=None,
+                       help=f"disparity cache folder (default: ${CACHE_ENV}, else {disparity_cache_dir()})")
     build.add_argument("--no-progress", action="store_true", help="no progress bar")
     build.set_defaults(run=run)
     summary = actions.add_parser("summary", help="per-group and per-scene errors and wins of a labelled table, as Markdown")
@@ -56,5 +56,7 @@ def run(args: argparse.Namespace) -> int:
     bases, _ = bases_for(args.source)
     seeds = args.seeds if args.seeds is not None else DEFAULT_SEEDS.get(args.source, 1)
     plans = plan_samples(bases, seeds)[: args.limit]
-    build_table(plans, algo_a, algo_b, args.out, args.cache, progress=not args.no_progress)
+    cache = args.cache or disparity_cache_dir()
+    print(f"disparity cache: {cache}")
+    build_table(plans, algo_a, algo_b, args.out, cache, progress=not args.no_progress)
     return 0

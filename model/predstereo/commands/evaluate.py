@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo evaluate`: the paper's experiments on a labelled table; writes reports/."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo export`: fitted scikit-learn trees to the hardware's .mem files and manifest."""
 
 from __future__ import annotations

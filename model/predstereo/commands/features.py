@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo features`: the four integer features of a pair, beside the paper's float ones."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The --left/--right options shared by the commands that read a stereo pair."""
 
 from __future__ import annotations

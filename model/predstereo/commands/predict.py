@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo predict`: the golden model's choice of algorithm and confidence for a pair."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo run`: the whole PredStereo loop on a pair: features, prediction, only the chosen algorithm."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`predstereo sim`: predstereo_top (or predstereo_sram_top) on a stereo pair in simulation, beside the golden model."""
 
 from __future__ import annotations

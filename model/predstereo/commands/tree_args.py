@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The --tree option: a folder of the four .mem files (default: the shipped rtl/init)."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The two stereo algorithms of a dataset: A (a CNN) and B (SGM), or precomputed maps for either."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Weather and light augmentations of a stereo pair, the paper's groups plus night.
 
 Why these libraries: the paper used imgaug, which is unmaintained and fails

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Building the labelled table: samples, both algorithms (cached), 3-pixel errors, features, labels."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Reading and writing disparity maps: KITTI uint16 PNG (d*256, 0 = none), .npy and .pfm."""
 
 from __future__ import annotations

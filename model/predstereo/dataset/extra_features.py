@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The features of the paper's PredictAll beyond brightness and darkness: GLCM contrast and homogeneity, SSIM."""
 
 from __future__ import annotations

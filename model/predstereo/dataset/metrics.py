@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """KITTI's 3-pixel error, with invalid predictions filled as the development kit does."""
 
 from __future__ import annotations

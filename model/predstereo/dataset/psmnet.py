@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """PSMNet (Chang and Chen, CVPR 2018), stacked-hourglass variant, for inference on the CPU.
 
 Written for this project so that the official KITTI-2015 checkpoint loads

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Where the stereo pairs with ground truth come from: the shipped scenes, KITTI-layout folders, Middlebury 2014.
 
 The default source is every shipped scene: the motorcycle pair bundled with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Per-group and per-scene statistics of a labelled table: mean errors of both algorithms and who wins."""
 
 from __future__ import annotations

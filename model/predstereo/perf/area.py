@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`make area`: cells, transistor estimates and µm² per module and for the whole block.
 
 Writes reports/area.json and reports/area.md. Generic Yosys synthesis gives

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`make bench`: clocks per frame of predstereo_top (and of predstereo_sram_top, through its SRAM) from Verilator
 simulation, and simulation and model speed.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Near-critical endpoints from nextpnr's SDF back-annotation.
 
 nextpnr reports one critical path per clock; to see what else is close, this

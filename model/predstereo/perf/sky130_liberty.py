@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """An area-only Liberty file for sky130_fd_sc_hd, from the cell LEF sizes the PyPI package `sky130` ships.
 
 The LEFs give each cell's footprint (SIZE w BY h, in µm) and pins but no

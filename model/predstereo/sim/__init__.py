@@ -1,1 +1,2 @@
+# SPDX-License-Identifier: Apache-2.0
 """Simulation support: building and running cocotb benches, and the bus components they share."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """An APB3 master for cocotb benches: one transfer at a time, setup then access phase."""
 
 from __future__ import annotations

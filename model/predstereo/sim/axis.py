@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """An AXI4-Stream source for the pixel port, after cocotbext-axi's AxiStreamSource.
 
 It presents one beat a clock, optionally with idle clocks drawn by a

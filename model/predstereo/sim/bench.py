@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Pieces every cocotb bench of the project uses: clock, reset, cycle count, parameters.
 
 Benches drive inputs and sample outputs on the falling clock edge, half a

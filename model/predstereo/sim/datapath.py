@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Bench components for `predstereo_datapath`: a feature monitor and a TB that
 streams frames, collects results and checks them against the golden model."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Gate-level simulation: predstereo_top synthesized by Yosys to a flat generic
 netlist, then run through the same top-level regression as the RTL.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`make mutation`: single-point mutants of the RTL, each of which the regression
 or a proof must catch.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Random trees for regressions: scikit-learn fits on random data, and arbitrary complete trees."""
 
 from __future__ import annotations

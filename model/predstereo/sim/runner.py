@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Builds and runs a cocotb bench with cocotb's Python runner on Icarus or Verilator.
 
 One build folder per top level, simulator and parameter set (and waves or

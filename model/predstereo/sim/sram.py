@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A cocotb model of the ISP's dual-ported line SRAM of SPEC section 7, and frames laid out in it.
 
 Each port answers a read READ_LATENCY clocks after its enable and cannot be

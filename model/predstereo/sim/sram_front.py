@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Frames sent to predstereo_sram_top through its SRAM: the counterpart of StreamSource.
 
 `send` lays a frame's left and right lines into the SRAM model at random

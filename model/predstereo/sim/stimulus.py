@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Stereo frames for regressions: random sizes and contents, the extremes, and
 streams with each kind of protocol error."""
 

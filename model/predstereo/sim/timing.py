@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """When predstereo_top reads its tree registers and gives its result, per build profile.
 
 The figures follow the RTL's own constants (the comments name them), so the

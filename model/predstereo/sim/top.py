@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Bench components for `predstereo_top` and `predstereo_sram_top`: result monitor, tree loading over APB, and a TB."""
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Building and running predstereo_top for the command line and the benchmarks: its
 parameters for a squarer and a profile, and one run on a beat array."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """cocotb bench behind `predstereo sim`: loads a tree over APB, streams one
 stored frame through predstereo_top (or, with FRONT_ENV set, reads it through
 predstereo_sram_top's SRAM), and writes what came out."""

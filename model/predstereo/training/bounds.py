@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """How much any predictor on these four features could win on this table: the numbers behind the targets.
 
 * the oracle gap: what a perfect predictor wins over each single algorithm;

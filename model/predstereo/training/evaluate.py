@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The paper's experiments on a labelled table, measured on data the trees never saw.
 
 Two held-out views, each nested (hyper-parameters chosen by cross-validation

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Fitting the two trees, with hyper-parameters chosen by cross-validation over held-out scenes.
 
 What the selection tree is for is a low mean error, not a high accuracy: a

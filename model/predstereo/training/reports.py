@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`make report`: reports/evaluation.json, Markdown tables and PNG figures."""
 
 from __future__ import annotations
