@@ -1,10 +1,12 @@
-"""Generate the register map's RTL decode constants and its docs table from predstereo.regmap.
+# SPDX-License-Identifier: Apache-2.0
+"""Generate the register map's RTL decode constants and its docs tables from predstereo.regmap.
 
     python -m predstereo.regmap_gen          rewrite the generated blocks
     python -m predstereo.regmap_gen --check  exit 1 if a block differs (the test does the same)
 
 Each target file holds the generated text between a BEGIN and an END marker line;
-everything outside the markers is left alone.
+everything outside the markers is left alone. The docs tables go into docs/REGISTERS.md
+and docs/INTERFACE.md (the contract), the same two tables with the same markers in each.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from .regmap import REGISTERS, SRAM_REGISTERS, Register
 RTL_FILE = REPO_ROOT / "rtl" / "predstereo_regs.v"
 SRAM_RTL_FILE = REPO_ROOT / "rtl" / "predstereo_sram_regs.v"
 DOC_FILE = REPO_ROOT / "docs" / "REGISTERS.md"
+INTERFACE_FILE = REPO_ROOT / "docs" / "INTERFACE.md"
 RTL_MARKERS = ("  // BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit",
                "  // END regmap")
 DOC_MARKERS = ("<!-- BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
@@ -58,18 +61,41 @@ def doc_block(registers: tuple[Register, ...] = REGISTERS) -> str:
     return "\n".join(rows)
 
 
-def splice(text: str, markers: tuple[str, str], block: str, path: Path) -> str:
+def split_at_markers(text: str, markers: tuple[str, str], path: Path) -> tuple[str, str, str]:
+    """The text before the BEGIN marker, between the markers, and after the END marker."""
     begin, end = markers
-    if begin not in text or end not in text:
+    if begin not in text or end not in text.split(begin, 1)[1]:
         raise InputError(f"{path}: the generated-block markers are missing")
     head, rest = text.split(begin, 1)
-    _, tail = rest.split(end, 1)
+    inner, tail = rest.split(end, 1)
+    return head, inner, tail
+
+
+def splice(text: str, markers: tuple[str, str], block: str, path: Path) -> str:
+    begin, end = markers
+    head, _, tail = split_at_markers(text, markers, path)
     return f"{head}{begin}\n{block}\n{end}{tail}"
 
 
+def generated_text(path: Path, markers: tuple[str, str]) -> str:
+    """What `path` holds between its markers, without the line breaks after BEGIN and before END."""
+    _, inner, _ = split_at_markers(path.read_text(), markers, path)
+    return inner.removeprefix("\n").removesuffix("\n")
+
+
+def sram_rtl_block() -> str:
+    return rtl_block(SRAM_REGISTERS)
+
+
+def sram_doc_block() -> str:
+    return doc_block(SRAM_REGISTERS)
+
+
 TARGETS = ((RTL_FILE, RTL_MARKERS, rtl_block), (DOC_FILE, DOC_MARKERS, doc_block),
-           (SRAM_RTL_FILE, RTL_MARKERS, lambda: rtl_block(SRAM_REGISTERS)),
-           (DOC_FILE, SRAM_DOC_MARKERS, lambda: doc_block(SRAM_REGISTERS)))
+           (SRAM_RTL_FILE, RTL_MARKERS, sram_rtl_block),
+           (DOC_FILE, SRAM_DOC_MARKERS, sram_doc_block),
+           (INTERFACE_FILE, DOC_MARKERS, doc_block),
+           (INTERFACE_FILE, SRAM_DOC_MARKERS, sram_doc_block))
 
 
 def stale() -> list[Path]:
@@ -79,14 +105,17 @@ def stale() -> list[Path]:
 
 
 def main(argv: list[str]) -> int:
-    if "--check" in argv:
-        out_of_date = stale()
-        for path in out_of_date:
-            print(f"{path}: the register map block is out of date (python -m predstereo.regmap_gen)", file=sys.stderr)
-        return 1 if out_of_date else 0
     try:
+        if "--check" in argv:
+            out_of_date = stale()
+            for path in out_of_date:
+                print(f"{path}: the register map block is out of date (python -m predstereo.regmap_gen)", file=sys.stderr)
+            return 1 if out_of_date else 0
         for path, markers, make in TARGETS:
-            path.write_text(splice(path.read_text(), markers, make(), path))
+            text = path.read_text()
+            new = splice(text, markers, make(), path)
+            if new != text:  # a file already current is not rewritten (its time stamp stays)
+                path.write_text(new)
     except InputError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -1,5 +1,7 @@
-"""The register map is written once (predstereo.regmap): the RTL decode and the docs table are
-generated from it, and SPEC's own table must list the same registers at the same addresses."""
+# SPDX-License-Identifier: Apache-2.0
+"""The register map is written once (predstereo.regmap): the RTL decode and the docs tables (docs/REGISTERS.md
+and the contract, docs/INTERFACE.md) are generated from it, and SPEC's own table must list the same registers
+at the same addresses."""
 
 from __future__ import annotations
 
@@ -9,13 +11,30 @@ import re
 import pytest
 from predstereo import regmap
 from predstereo.paths import REPO_ROOT
-from predstereo.regmap_gen import DOC_FILE, RTL_FILE, SRAM_RTL_FILE, stale
+from predstereo.regmap_gen import (
+    DOC_FILE,
+    DOC_MARKERS,
+    INTERFACE_FILE,
+    RTL_FILE,
+    SRAM_DOC_MARKERS,
+    SRAM_RTL_FILE,
+    doc_block,
+    generated_text,
+    stale,
+)
 
 SPEC = REPO_ROOT.parent / "shared" / "SPEC.md"
 
 
 def test_generated_blocks_are_current() -> None:
     assert stale() == [], "run python -m predstereo.regmap_gen"
+
+
+@pytest.mark.parametrize(("markers", "registers"), [(DOC_MARKERS, regmap.REGISTERS), (SRAM_DOC_MARKERS, regmap.SRAM_REGISTERS)],
+                         ids=["top", "sram_top"])
+def test_interface_register_tables_match_the_map(markers: tuple[str, str], registers: tuple) -> None:
+    """docs/INTERFACE.md, the contract a clone carries, shows the register map regmap.py gives (a hand edit fails)."""
+    assert generated_text(INTERFACE_FILE, markers) == doc_block(registers), "run python -m predstereo.regmap_gen"
 
 
 @pytest.mark.parametrize(("rtl", "registers"), [(RTL_FILE, regmap.REGISTERS), (SRAM_RTL_FILE, regmap.SRAM_REGISTERS)],
