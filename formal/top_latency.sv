@@ -203,7 +203,9 @@ module top_latency_check #(
       assert (count_q <= 3'd4);                        // no more frames inside than the design can hold
       // The datapath takes a beat exactly when one passes the top's handshake.
       assert (probe_beat_in == (probe_pass && s_axis_tvalid && s_axis_tready));
-      if (quiet) assert (!result_valid || count_q != 3'd0);  // no result without a frame
+      // No result without a frame, from the first clock after rst on (and
+      // after a soft reset, which clears count_q).
+      if (!rst) assert (!result_valid || count_q != 3'd0);
       if (count_q != 3'd0) assert (oldest <= BOUND);   // the oldest frame is answered in time
       assert (ANSWER_MAX <= BOUND);                    // the bound the places give is the one claimed
     end

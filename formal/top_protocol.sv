@@ -11,9 +11,9 @@
 //     values (CTRL enable 1, irq_enable 0; STATUS ready, error and overflow
 //     0, busy 0 a clock later; CONF_MIN 50; FRAME_COUNT 0) and tready is
 //     low (the block is held a clock past rst);
-//     no irq and, from the second clock after a reset on, no result come
-//     for the whole bound, whatever the stream does (no frame can finish
-//     that fast), so no state machine is left with a result in flight.
+//     from the first clock after rst on, no irq and no result come for the
+//     whole bound, whatever the stream does (no frame can finish that
+//     fast), so no state machine is left with a result in flight.
 `default_nettype none
 
 module top_protocol_check (
@@ -81,11 +81,13 @@ module top_protocol_check (
     assert (pslverr == (access && !mapped));
     if (access && !mapped) assert (prdata == 32'd0);
     if (access && paddr == 12'h000) assert (prdata == 32'h5053_5452);
-    if (!first && !rst) assert (!irq);
-    // result_valid's flop is cleared by the registered reset, a clock after
-    // rst: a result the predictor gives out in the reset clock itself still
-    // leaves in the next clock (docs/VERIFICATION.md). From then on, none.
-    if (!first && !rst && !after_reset) assert (!result_valid);
+    // From the first clock after rst on, no result and no irq for the whole
+    // bound, whatever the stream does: rst clears result_valid's flop in
+    // its own clock, and no frame taken after it can finish this soon.
+    if (!first) begin
+      assert (!irq);
+      assert (!result_valid);
+    end
     if (after_reset) begin
       assert (!s_axis_tready);
       if (access && paddr == 12'h008) assert (prdata[1:0] == 2'b01);

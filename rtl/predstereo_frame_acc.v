@@ -223,9 +223,13 @@ module predstereo_frame_acc #(
       for (f = 0; f < FIELDS; f = f + 1) begin : g_field
         localparam integer LSB   = field_lsb(f);
         localparam integer WIDTH = field_width(f);
+        // The reset clears the addends as well as the totals: the skip
+        // copies of the reset clock were decided the clock before it, so
+        // the line they pass would reach the cleared totals in the clock
+        // after the reset and count in the next frame.
         always @(posedge clk) begin
-          if (skip_q[f % SKIP_COPIES]) addend_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
-          else                         addend_q[LSB +: WIDTH] <= line_word_q[LSB +: WIDTH];
+          if (rst || skip_q[f % SKIP_COPIES]) addend_q[LSB +: WIDTH] <= {WIDTH{1'b0}};
+          else                                addend_q[LSB +: WIDTH] <= line_word_q[LSB +: WIDTH];
         end
         // Field-wise: no field carries into the next.
         always @(posedge clk) begin

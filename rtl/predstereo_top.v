@@ -204,10 +204,12 @@ module predstereo_top #(
       .conf_leaves       (conf_leaves)
   );
 
+  // rst clears it in its own clock: block_reset_q comes a clock later, and
+  // a result the predictor gives out in the rst clock would leave after it.
   reg valid_q;
   always @(posedge clk) begin
-    if (block_reset_q || soft_reset) valid_q <= 1'b0;
-    else             valid_q <= pred_valid;
+    if (rst || block_reset_q || soft_reset) valid_q <= 1'b0;
+    else                                    valid_q <= pred_valid;
   end
 
   assign result_valid    = valid_q;

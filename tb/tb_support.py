@@ -19,7 +19,7 @@ from predstereo.toolcheck import missing_icarus
 ICARUS_SLOW = [pytest.param("icarus", marks=pytest.mark.slow), "verilator"]
 
 # Knobs that steer the Python side of a bench only, never the RTL.
-BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP", "FRONT", "SRAM_SEED"}
+BENCH_ONLY = {"FULL_KINDS", "STRIDE", "SLOW_TOP", "FRONT", "SRAM_SEED", "RESET"}
 
 
 def pack(values: Sequence[int], width: int) -> int:

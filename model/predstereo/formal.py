@@ -77,6 +77,10 @@ PROOFS = (
     Proof("divider.control", "24/20 bits (real): done exactly 41 clocks after each start, any legal pattern (k-induction)", True),
     Proof("predictor.parallel", "parallel tree: valid exactly 20 clocks after each start, never else; busy meanwhile; any resets", True),
     Proof("predictor.walk", "tree walk: the same, 15 clocks (k-induction)", True),
+    Proof("frame_acc_reset.staged", "accumulators, speed profile: after a reset in any clock every snapshot is the lines "
+          "taken after it (BMC 14)", True),
+    Proof("frame_acc_reset.staged_ahead", "the same with the side band a clock ahead (SIDE_AHEAD 1, the speed profile's build)", True),
+    Proof("frame_acc_reset.clearing", "the same for the area profile's accumulators", True),
     Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("sram_reader.latency1", "SRAM reader, read latency 1, issue registered ahead: every line once, in order, right "

@@ -128,6 +128,60 @@ async def frames_match(dut: object) -> None:
         assert overflowed, "no frame reached the overflow at this width"
 
 
+def snapshot(dut: object) -> dict[str, int | bool]:
+    return {"pixels": int(dut.snap_pixels.value), **{name: int(getattr(dut, f"snap_{name}").value) for name in CHANNELS},
+            "l_dark": int(dut.snap_l_dark.value), "r_dark": int(dut.snap_r_dark.value),
+            "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))}
+
+
+@cocotb.test(timeout_time=200, timeout_unit="ms")
+async def reset_in_every_clock_of_a_frame(dut: object) -> None:
+    """A one-clock rst in each clock of a frame A (before its first line to after its handover),
+    then a frame B: B's snapshot is B's lines alone, and A gives none after the reset."""
+    width = int(bench_params().get("PIXEL_WIDTH", 24))
+    rng, _ = bench_rng(64)
+    ahead = int(bench_params().get("SIDE_AHEAD", 0)) == 1
+    dut.finaliser_busy.value = 0
+    drive_side(dut, None)
+    drive_sums(dut, None)
+    await start_clock_and_reset(dut)
+    # Lines that differ from each other, so a leaked line changes B's sums.
+    frame_a = [Line(21, [100 + 7 * k + c for c in range(len(CHANNELS))], (k % 22, (3 * k) % 22), False) for k in range(12)]
+    frame_b = random_frame(rng, 4)
+    for offset in range(len(frame_a) + 12):
+        snapshots: list[dict[str, int | bool]] = []
+        schedule = [(line, index == len(frame_a) - 1) for index, line in enumerate(frame_a)]
+        sums_line: Line | None = None
+        for clock in range(offset + 1):
+            chosen = schedule[clock] if clock < len(schedule) else (None, False)
+            if clock == offset:
+                chosen = (None, False)  # the source is reset with the block
+            drive_side(dut, *chosen)
+            drive_sums(dut, sums_line if ahead else chosen[0])
+            sums_line = chosen[0]
+            dut.rst.value = int(clock == offset)
+            await FallingEdge(dut.clk)
+            if clock < offset and int(dut.finaliser_start.value):
+                snapshots.append(snapshot(dut))
+        dut.rst.value = 0
+        drive_side(dut, None)
+        drive_sums(dut, None)
+        await FallingEdge(dut.clk)
+        queue = [(line, index == len(frame_b) - 1) for index, line in enumerate(frame_b)]
+        sums_line = None
+        after: list[dict[str, int | bool]] = []
+        for _ in range(40):
+            if int(dut.finaliser_start.value):
+                after.append(snapshot(dut))
+            chosen = queue.pop(0) if queue else (None, False)
+            drive_side(dut, *chosen)
+            drive_sums(dut, sums_line if ahead else chosen[0])
+            sums_line = chosen[0]
+            await FallingEdge(dut.clk)
+        assert snapshots in ([], [expected(frame_a, width)]), f"rst {offset} clocks into A: A's snapshot {snapshots}"
+        assert after == [expected(frame_b, width)], f"rst {offset} clocks into A: after it {after}, want B alone"
+
+
 @pytest.mark.parametrize("sim", SIMULATORS)
 @pytest.mark.parametrize(("clearing", "side_ahead"), [(0, 0), (0, 1), (1, 0)])
 @pytest.mark.parametrize("width", [10, 24])

@@ -49,6 +49,7 @@ READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-1-verilator]"
 READER_1_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-0-verilator]"
 READER_2_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-0-verilator]"
 TOP_SRAM = "tb/top/test_top.py::test_top_sram[verilator-1-SPEED]"
+TOP_RESET = "tb/top_reset/test_top_reset.py::test_top_reset[verilator-speed-stream-rst]"
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_dark_detect.v": (("tb/dark_detect/test_dark_detect.py::test_dark_detect[verilator]",), ("dark_detect",)),
@@ -61,7 +62,9 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_frame_acc.v": (("tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-1-verilator]",
                                 "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-0-verilator]",
                                 "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-1-0-verilator]",
-                                DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA), ("top_latency.area", "top_latency.speed")),
+                                DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA),
+                               ("frame_acc_reset.staged", "frame_acc_reset.staged_ahead", "frame_acc_reset.clearing",
+                                "top_latency.area", "top_latency.speed")),
     "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ("finaliser.serial",)),
     "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
     "predstereo_line_interface.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
@@ -71,7 +74,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
                                ("predictor.parallel", "predictor.walk")),
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
-    "predstereo_top.v": ((TOP, TOP_OVERFLOW), ("top_protocol", "top_latency.area", "top_latency.speed")),
+    "predstereo_top.v": ((TOP, TOP_OVERFLOW, TOP_RESET), ("top_protocol", "top_latency.area", "top_latency.speed")),
     "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM),
                                  ("sram_reader.latency1", "sram_reader.latency2",
                                   "sram_reader.latency1_direct", "sram_reader.latency2_direct")),
@@ -92,6 +95,13 @@ class Mutant:
 
 
 MUTANTS: tuple[Mutant, ...] = (
+    Mutant(
+        "acc_addend_kept_at_reset",
+        "predstereo_frame_acc.v",
+        "if (rst || skip_q[f % SKIP_COPIES]) addend_q",
+        "if (skip_q[f % SKIP_COPIES]) addend_q",
+        "the gate stage's line kept through a reset: it reaches the cleared totals and counts in the next frame",
+    ),
     Mutant(
         "dark_or_and",
         "predstereo_dark_detect.v",
@@ -410,9 +420,16 @@ MUTANTS: tuple[Mutant, ...] = (
     Mutant(
         "top_valid_reset",
         "predstereo_top.v",
-        "if (block_reset_q || soft_reset) valid_q <= 1'b0;",
-        "if (block_reset_q) valid_q <= 1'b0;",
+        "if (rst || block_reset_q || soft_reset) valid_q <= 1'b0;",
+        "if (rst || block_reset_q) valid_q <= 1'b0;",
         "a reset term dropped: a result in flight at a soft reset comes out",
+    ),
+    Mutant(
+        "top_valid_rst",
+        "predstereo_top.v",
+        "if (rst || block_reset_q || soft_reset) valid_q <= 1'b0;",
+        "if (block_reset_q || soft_reset) valid_q <= 1'b0;",
+        "rst left to the registered reset: a result given out in the rst clock leaves in the next",
     ),
     Mutant(
         "top_error_or",
