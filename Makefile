@@ -102,11 +102,16 @@ bench: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.bench
 
 # Replaces the shipped trees in rtl/init (TRAIN_OUT=DIR writes elsewhere). SCENES=free fits
-# them on the scenes with no non-commercial terms alone (README: Licence).
-SCENES    ?= all
-TRAIN_OUT ?= rtl/init
+# them on the scenes with no non-commercial terms alone (README: Licence). FEATURES=texture fits
+# six-feature trees (T_L, T_R too) for a TEXTURE=1 build; CONFIDENCE=low_conf fits the confidence
+# tree for its low_conf flag rather than its mean error (docs/DATASET.md).
+SCENES     ?= all
+TRAIN_OUT  ?= rtl/init
+FEATURES   ?= paper
+CONFIDENCE ?= mae
 train: $(STAMP)
-	$(VENV_ENV) $(PY) -m predstereo train --table data/default.csv --scenes $(SCENES) --out $(TRAIN_OUT)
+	$(VENV_ENV) $(PY) -m predstereo train --table data/default.csv --scenes $(SCENES) --features $(FEATURES) \
+		--confidence $(CONFIDENCE) --out $(TRAIN_OUT)
 
 report: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo evaluate --table data/default.csv --out reports

@@ -26,3 +26,11 @@ PAPER_COEFFS: Final = (0.241, 0.691, 0.068)
 
 FEATURE_NAMES: Final = ("B_L", "K_L", "B_R", "K_R")
 FEATURE_WIDTH: Final = 20
+
+# SPEC section 8: grey level (r + 2g + b) >> 2, mean step between neighbours of a line in 8.12 fixed point.
+GREY_SHIFT: Final = 2
+TEXTURE_FRACTION_BITS: Final = 12
+TEXTURE_NAMES: Final = ("T_L", "T_R")
+# Where each named feature sits in the predictor's 8-slot vector (SPEC sections 3 and 8); slot 7 reads 0.
+LABEL_NAME: Final = "label"
+HARDWARE_SLOTS: Final = {"B_L": 0, "K_L": 1, "B_R": 2, "K_R": 3, LABEL_NAME: 4, "T_L": 5, "T_R": 6}

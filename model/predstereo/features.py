@@ -1,14 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
-"""The integer features of SPEC section 3, bit-exact with the RTL.
+"""The integer features of SPEC sections 3 and 8, bit-exact with the RTL.
 
 Two entry points compute them: `pair_features` straight from two images, and
 `stream_features`, which walks a beat stream exactly as the hardware does,
-protocol errors and overflow included. On a clean stream both agree.
+protocol errors and overflow included. On a clean stream both agree. Both
+always compute the texture T_L, T_R; a TEXTURE = 0 build simply never reads them.
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -26,11 +27,16 @@ from .constants import (
     WEIGHT_R,
 )
 from .stream import Stream, status_fields
+from .texture import image_texture_sums, line_step_sums, texture_from_sums
 
 
 @dataclass(frozen=True)
 class FrameFeatures:
-    """What the datapath reports for one frame."""
+    """What the datapath reports for one frame.
+
+    T_L and T_R (SPEC section 8) are left out of `==`: a TEXTURE = 0 datapath
+    reports no texture, and its bench compares whole results against this
+    model; compare `texture()` explicitly where the build has it."""
 
     B_L: int
     K_L: int
@@ -39,9 +45,16 @@ class FrameFeatures:
     N: int
     proto_error: bool = False
     overflow: bool = False
+    T_L: int = field(default=0, compare=False)
+    T_R: int = field(default=0, compare=False)
 
     def vector(self) -> tuple[int, int, int, int]:
+        """The paper's four features, slots 0..3."""
         return (self.B_L, self.K_L, self.B_R, self.K_R)
+
+    def texture(self) -> tuple[int, int]:
+        """T_L and T_R, slots 5 and 6 of a TEXTURE = 1 build."""
+        return (self.T_L, self.T_R)
 
     def as_dict(self) -> dict[str, int | bool]:
         return asdict(self)
@@ -91,7 +104,9 @@ def pair_features(left: np.ndarray, right: np.ndarray) -> FrameFeatures:
         raise ValueError(f"a frame holds 1 to {MAX_FRAME_PIXELS} pixels, this one {n}")
     (s_l, d_l), (s_r, d_r) = image_sums(left), image_sums(right)
     b, k = features_from_sums(np.array([n]), np.stack([s_l, s_r])[None], np.array([[d_l, d_r]]))
-    return FrameFeatures(int(b[0, 0]), int(k[0, 0]), int(b[0, 1]), int(k[0, 1]), n)
+    (e_l, q), (e_r, _) = image_texture_sums(left), image_texture_sums(right)
+    t = texture_from_sums(np.array([e_l, e_r]), q)
+    return FrameFeatures(int(b[0, 0]), int(k[0, 0]), int(b[0, 1]), int(k[0, 1]), n, T_L=int(t[0]), T_R=int(t[1]))
 
 
 def line_checks(stream: Stream) -> tuple[np.ndarray, np.ndarray]:
@@ -103,13 +118,17 @@ def line_checks(stream: Stream) -> tuple[np.ndarray, np.ndarray]:
     return np.where(count_ok, count_l, 0), ~(count_ok & eof_ok)
 
 
-def line_stats(beats: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def line_channels(beats: np.ndarray) -> np.ndarray:
+    """(beats, 2, 3, 21): the R, G and B slots of the left and right line of every beat."""
+    lines = np.stack([beats[:, :LINE_BYTES], beats[:, LINE_BYTES:]], axis=1)
+    return lines[:, :, : 3 * PIXELS_PER_LINE].reshape(-1, 2, 3, PIXELS_PER_LINE)
+
+
+def line_stats(channels: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per beat: channel sums (beats, 2, 3) and dark counts (beats, 2) of the
     first `count` slots of each line, the rest ignored whatever they hold."""
     slots = np.arange(PIXELS_PER_LINE)
     valid = slots[None, :] < count[:, None]
-    lines = np.stack([beats[:, :LINE_BYTES], beats[:, LINE_BYTES:]], axis=1)
-    channels = lines[:, :, : 3 * PIXELS_PER_LINE].reshape(-1, 2, 3, PIXELS_PER_LINE)
     masked = np.where(valid[:, None, None, :], channels, 0).astype(np.int16)  # 21 * 255 fits
     dark = (channels.max(axis=2) <= DARK_LEVEL) & valid[:, None, :]
     return masked.sum(axis=3, dtype=np.int64), dark.sum(axis=2, dtype=np.int64)
@@ -121,7 +140,8 @@ def stream_features(stream: Stream, pixel_count_width: int = PIXEL_COUNT_WIDTH) 
     Decisions SPEC leaves open, shared with the RTL (docs/ARCHITECTURE.md):
     a line whose counts are bad adds no pixels; an EOF-bit error alone keeps
     the line; `tlast` ends the frame; the first line that would take N past
-    2^width - 1 and every later line of that frame are dropped.
+    2^width - 1 and every later line of that frame are dropped. T is taken
+    over exactly the lines that count towards N.
     """
     if not stream.last.any():
         return []
@@ -138,12 +158,18 @@ def stream_features(stream: Stream, pixel_count_width: int = PIXEL_COUNT_WIDTH) 
     too_many = (count > 0) & (in_frame > limit)
     accepted = (count > 0) & ~too_many
 
-    sums, dark = line_stats(beats, np.where(accepted, count, 0))
-    n = np.add.reduceat(np.where(accepted, count, 0), starts)
+    counted = np.where(accepted, count, 0)
+    channels = line_channels(beats)
+    sums, dark = line_stats(channels, counted)
+    n = np.add.reduceat(counted, starts)
     b, k = features_from_sums(n, np.add.reduceat(sums, starts, axis=0), np.add.reduceat(dark, starts, axis=0))
+    # A counted line of c pixels holds c - 1 pairs, so Q = N minus the lines counted.
+    pairs = n - np.add.reduceat(accepted.astype(np.int64), starts)
+    t = texture_from_sums(np.add.reduceat(line_step_sums(channels, counted), starts, axis=0), pairs[:, None])
     proto_frame = np.logical_or.reduceat(proto, starts)
     ovf_frame = np.logical_or.reduceat(too_many, starts)
     return [
-        FrameFeatures(int(b[f, 0]), int(k[f, 0]), int(b[f, 1]), int(k[f, 1]), int(n[f]), bool(proto_frame[f]), bool(ovf_frame[f]))
+        FrameFeatures(int(b[f, 0]), int(k[f, 0]), int(b[f, 1]), int(k[f, 1]), int(n[f]), bool(proto_frame[f]), bool(ovf_frame[f]),
+                      int(t[f, 0]), int(t[f, 1]))
         for f in range(len(starts))
     ]

@@ -11,6 +11,7 @@ so the complete tree decides exactly as the original on every input.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,8 +88,9 @@ def integer_threshold(threshold: float, what: str) -> int:
     return value
 
 
-def pad(tree: PlainTree, leaf_values: np.ndarray, max_feature: int, what: str) -> CompleteTree:
-    """The complete depth-5 form of `tree`, with `leaf_values[i]` the output of its node i."""
+def pad(tree: PlainTree, leaf_values: np.ndarray, slots: Sequence[int], what: str) -> CompleteTree:
+    """The complete depth-5 form of `tree`, with `leaf_values[i]` the output of its node i;
+    the tree's column j is the hardware's feature `slots[j]`."""
     depth = tree.depth()
     if depth > DEPTH:
         raise InputError(f"{what}: the tree is {depth} deep; the hardware holds depth {DEPTH} at most")
@@ -107,10 +109,10 @@ def pad(tree: PlainTree, leaf_values: np.ndarray, max_feature: int, what: str) -
             start = first - NODE_SLOTS
             leaf_value[start : start + span] = leaf_values[node]
             return
-        feature = int(tree.feature[node])
-        if not 0 <= feature <= max_feature:
-            raise InputError(f"{what}: node {node} tests feature {feature}; allowed are 0..{max_feature}")
-        node_feature[slot] = feature
+        column = int(tree.feature[node])
+        if not 0 <= column < len(slots):
+            raise InputError(f"{what}: node {node} tests column {column}, but only {len(slots)} features are named")
+        node_feature[slot] = slots[column]
         node_threshold[slot] = integer_threshold(float(tree.threshold[node]), what)
         place(int(tree.children_left[node]), 2 * slot + 1, level + 1)
         place(int(tree.children_right[node]), 2 * slot + 2, level + 1)

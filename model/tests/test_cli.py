@@ -156,6 +156,69 @@ def test_export_cli(tmp_path: Path) -> None:
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["training_data"] == "unit test" and set(manifest["sha256"]) == {
         "sel_nodes.mem", "sel_leaves.mem", "conf_nodes.mem", "conf_leaves.mem"}
+    six_x = np.column_stack([x, x[:, :2]])
+    joblib.dump(DecisionTreeClassifier(max_depth=4).fit(six_x, y), tmp_path / "six.joblib")
+    joblib.dump(DecisionTreeRegressor(max_depth=4).fit(np.column_stack([six_x, y]), rng.uniform(0, 100, 200)), tmp_path / "conf7.joblib")
+    six = predstereo("export", "--selection", str(tmp_path / "six.joblib"), "--confidence", str(tmp_path / "conf7.joblib"),
+                     "--out", str(tmp_path / "six"), "--features", "B_L,K_L,B_R,K_R,T_L,T_R")
+    assert six.returncode == 0, six.stderr
+    assert json.loads((tmp_path / "six" / "manifest.json").read_text())["features"] == {
+        "selection": ["B_L", "K_L", "B_R", "K_R", "T_L", "T_R"], "confidence": ["B_L", "K_L", "B_R", "K_R", "T_L", "T_R", "label"]}
+    for names, conf, words in (("B_L,K_L,B_R,K_R,T_L,ssim", "conf7.joblib", "unknown feature 'ssim'"),
+                               ("B_L,K_L,B_R,K_R,T_L,T_R", "conf.joblib", "trained on 5 features, but 7 are named")):
+        wrong = predstereo("export", "--selection", str(tmp_path / "six.joblib"), "--confidence", str(tmp_path / conf),
+                           "--out", str(tmp_path / "x"), "--features", names)
+        assert wrong.returncode == 2 and words in wrong.stderr and "Traceback" not in wrong.stderr, wrong.stderr
     for bad, words in (("deep.joblib", "deep"), ("junk.joblib", "cannot load"), ("nope.joblib", "no such file")):
         done = predstereo("export", "--selection", str(tmp_path / bad), "--confidence", str(tmp_path / "conf.joblib"), "--out", str(out))
         assert done.returncode == 2 and words in done.stderr and "Traceback" not in done.stderr, done.stderr
+
+
+def test_features_and_predict_print_the_texture_only_when_asked(pair: tuple) -> None:
+    left_path, right_path, left, right = pair
+    f = pair_features(left, right)
+    done = predstereo("features", "--left", str(left_path), "--right", str(right_path), "--json", "--texture")
+    assert done.returncode == 0, done.stderr
+    got = json.loads(done.stdout)
+    assert list(got) == ["B_L", "K_L", "B_R", "K_R", "N", "T_L", "T_R"] and (got["T_L"], got["T_R"]) == f.texture()
+    text = predstereo("features", "--left", str(left_path), "--right", str(right_path), "--texture")
+    assert f"T_L = {f.T_L} " in text.stdout and f"T_R = {f.T_R} " in text.stdout
+    plain = predstereo("features", "--left", str(left_path), "--right", str(right_path))
+    assert "T_L" not in plain.stdout
+    done = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--json", "--texture")
+    assert done.returncode == 0, done.stderr
+    assert list(json.loads(done.stdout)["features"]) == ["B_L", "K_L", "B_R", "K_R", "T_L", "T_R"]
+    plain = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--json")
+    assert list(json.loads(plain.stdout)["features"]) == ["B_L", "K_L", "B_R", "K_R"] and "T_L" not in plain.stdout
+    text = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--texture")
+    assert f"T_L={f.T_L}  T_R={f.T_R}  N={f.N}" in text.stdout
+
+
+def test_predict_scores_a_six_feature_tree_as_a_texture_build(pair: tuple, tmp_path: Path) -> None:
+    """A stump on T_L: the pair's texture decides, so predict must feed T into slot 5."""
+    from predstereo.export import export_trees
+    from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
+
+    left_path, right_path, left, right = pair
+    f = pair_features(left, right)
+    names = ("B_L", "K_L", "B_R", "K_R", "T_L", "T_R")
+    x = np.zeros((40, 6), np.int64)
+    x[:, 4] = np.arange(40) * (2 * f.T_L // 40 + 1)  # half the rows below the pair's T_L, half above
+    y = (x[:, 4] > f.T_L // 2).astype(int)
+    sel = DecisionTreeClassifier(max_depth=1).fit(x, y)
+    conf = DecisionTreeRegressor(max_depth=1).fit(np.column_stack([x, y]), 30.0 + 40 * y)
+    export_trees(sel, conf, tmp_path / "six", "unit test", features=names)
+    done = predstereo("predict", "--left", str(left_path), "--right", str(right_path), "--tree", str(tmp_path / "six"), "--json")
+    assert done.returncode == 0, done.stderr
+    got = json.loads(done.stdout)
+    want = int(sel.predict(np.array([[*f.vector(), *f.texture()]]))[0])
+    assert got["label"] == want == 1 and got["confidence"] == 70
+
+
+def test_train_with_texture_on_a_table_without_it_fails_in_one_line(tmp_path: Path) -> None:
+    from predstereo.paths import REPO_ROOT
+
+    done = predstereo("train", "--table", str(REPO_ROOT / "data" / "default.csv"), "--out", str(tmp_path / "t"), "--features", "texture")
+    assert done.returncode == 2 and "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert "T_L" in done.stderr and "make dataset" in done.stderr
+    assert not (tmp_path / "t").exists()

@@ -117,27 +117,33 @@ def test_kitti_and_middlebury_layouts(tmp_path: Path) -> None:
 
 
 def test_default_source_is_every_shipped_scene_with_its_attribution() -> None:
+    import json
+
+    from predstereo.dataset.sources import PIXEL_BUDGET
+
     bases = default_bases()
     shipped = sorted(p.name.removesuffix("_10.png") for p in (SCENES_DIR / "training" / "image_2").glob("*_10.png"))
-    assert len(shipped) == 11
+    manifest = {s["name"]: s for s in json.loads((SCENES_DIR / "manifest.json").read_text())["scenes"]}
+    assert len(shipped) == 68 and sorted(manifest) == shipped
     scenes = [b.scene for b in bases]
-    assert sorted(set(scenes)) == sorted(["motorcycle", *shipped])
-    assert all(scenes.count(s) == 2 for s in set(scenes)), "two base pairs a scene"
+    assert scenes == ["motorcycle", *shipped], "one base pair a scene, the motorcycle pair first"
+    assert len({b.family for b in bases}) == 38
     for base in bases:
         h, w = base.left.shape[:2]
         assert base.name.startswith(base.scene + "_s") and base.right.shape == base.left.shape and base.truth.shape == (h, w)
-        assert w * h <= 120_000 * 1.01
+        assert base.family == ("motorcycle" if base.scene == "motorcycle" else manifest[base.scene]["scene_family"])
+        assert w * h <= PIXEL_BUDGET * 1.01
         known = base.truth[np.isfinite(base.truth)]
-        assert known.size > 0.1 * w * h and known.max() < 192, base.name  # inside PSMNet's disparity range
+        assert known.size > 0.05 * w * h and known.max() < 192, base.name  # inside PSMNet's disparity range
     readme = (SCENES_DIR / "README.md").read_text()
-    for words in ("CC BY-NC-SA 3.0", "Geiger", "Menze", "Scharstein", "Hirschmüller"):
+    for words in ("CC BY-NC-SA 3.0", "CC BY-NC-SA 4.0", "Geiger", "Menze", "Schöps", "Scharstein", "Hirschmüller"):
         assert words in readme, words
-    assert (SCENES_DIR / "manifest.json").is_file()
 
 
 def test_scaled_ground_truth_follows_the_image() -> None:
     """Halving a scene halves its disparities: a warp of the right view by the scaled truth still matches the left."""
-    (kitti,) = [b for b in default_bases() if b.name.startswith("kitti2015-000000_s05")]
+    (kitti,) = [b for b in default_bases() if b.scene == "kitti2015-000000"]
+    assert kitti.left.shape[1] < 1242, "the scene is scaled down"
     rows, cols = np.nonzero(np.isfinite(kitti.truth))
     src = np.round(cols - kitti.truth[rows, cols]).astype(int)
     ok = src >= 0
@@ -187,6 +193,15 @@ def test_dataset_cli_with_precomputed_maps(tmp_path: Path) -> None:
     rows = out.read_text().splitlines()
     assert len(rows) == 3 and rows[1].split(",")[rows[0].split(",").index("err_a")] == "0.0"
     assert [r.split(",")[rows[0].split(",").index("scene")] for r in rows[1:]] == ["000000", "000001"]
+    header = rows[0].split(",")
+    assert header[header.index("N") + 1 : header.index("N") + 3] == ["T_L", "T_R"]
+    from predstereo.features import pair_features
+
+    for row, base in zip(rows[1:], kitti_bases(kitti), strict=True):
+        cells = dict(zip(header, row.split(","), strict=False))
+        pair = augment(base.left, base.right, "clean", 1, 0)
+        assert (int(cells["T_L"]), int(cells["T_R"])) == pair_features(pair.left, pair.right).texture()
+        assert cells["family"] == cells["scene"]
 
 
 def test_disparity_cache_lives_outside_build(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 """The integer features: image path = stream path = a pure-Python reading of
-SPEC, and close to the paper's float definitions within stated bounds."""
+SPEC (sections 3 and 8), and close to the paper's float definitions within stated bounds."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from predstereo.features import FrameFeatures, pair_features, stream_features
 from predstereo.reference import brightness_of, dark_percent_of, float_features
 from predstereo.sim.stimulus import PROTOCOL_ERRORS, random_image, random_pair, with_protocol_error
 from predstereo.stream import Stream, concat, pack_pair
-from spec_reference import reference_stream
+from spec_reference import reference_image_texture, reference_stream, reference_texture
 
 
 def as_reference(stream: Stream, width: int = 24) -> list[tuple]:
@@ -96,3 +96,85 @@ def test_close_to_the_papers_float_definitions() -> None:
                 worst_rel = max(worst_rel, abs(got - ref.brightness) / ref.brightness)
     assert worst_rel < 0.012
     assert sum(PAPER_COEFFS) == pytest.approx(1.0)
+
+
+def rows_of(image: np.ndarray) -> list[list[tuple[int, int, int]]]:
+    return [[tuple(int(v) for v in pixel) for pixel in row] for row in image]
+
+
+def as_texture_reference(stream: Stream, width: int = 24) -> list[tuple[int, int]]:
+    return reference_texture([bytes(b) for b in stream.beats], stream.last.tolist(), width)
+
+
+@pytest.mark.parametrize("kind", ["random", "mixed", "dark", "black", "white"])
+def test_texture_image_path_equals_stream_path_and_reference(kind: str) -> None:
+    """Odd sizes, so lines run over row ends and most last lines are short (sizes of 21k + 1 leave a one-pixel line)."""
+    rng = np.random.default_rng(11)
+    sizes = [(int(rng.integers(1, 40)), int(rng.integers(1, 70))) for _ in range(8)] + [(1, 22), (2, 21), (3, 7), (1, 1), (1, 2)]
+    for h, w in sizes:
+        left, right = random_image(rng, h, w, kind), random_image(rng, h, w, kind)
+        direct = pair_features(left, right)
+        assert (direct.T_L, direct.T_R) == (reference_image_texture(rows_of(left)), reference_image_texture(rows_of(right)))
+        stream = pack_pair(left, right, filler=rng)
+        from_stream = stream_features(stream)
+        assert from_stream == [direct] and [r.texture() for r in from_stream] == [direct.texture()]
+        assert as_texture_reference(stream) == [direct.texture()]
+
+
+def test_texture_over_protocol_errors_and_overflow_matches_the_reference() -> None:
+    rng = np.random.default_rng(12)
+    streams = []
+    for kind in PROTOCOL_ERRORS:
+        for _ in range(3):
+            streams.append(with_protocol_error(random_pair(rng, 3, int(rng.integers(1, 60))), kind, rng))
+            streams.append(random_pair(rng, 2, 9))
+    stream = concat(streams)
+    assert [r.texture() for r in stream_features(stream)] == as_texture_reference(stream)
+    for width in (6, 8, 10):
+        big = concat([random_pair(rng, 1, int(rng.integers(1, 2 << width))) for _ in range(12)])
+        got = stream_features(big, width)
+        assert [r.texture() for r in got] == as_texture_reference(big, width)
+        assert any(r.overflow for r in got) and any(r.T_L for r in got if r.overflow)
+
+
+def one_pixel_lines(rng: np.random.Generator, lines: int) -> Stream:
+    """A frame of `lines` lines of one valid pixel each (noise in the other slots): N = lines, Q = 0."""
+    beats = rng.integers(0, 256, (lines, 128), dtype=np.uint8)
+    beats[:, 63] = beats[:, 127] = 1
+    beats[-1, 63] |= 0x80
+    beats[-1, 127] |= 0x80
+    last = np.zeros(lines, bool)
+    last[-1] = True
+    return Stream(beats, last)
+
+
+def test_texture_is_zero_without_pairs_or_without_steps() -> None:
+    rng = np.random.default_rng(13)
+    stream = concat([one_pixel_lines(rng, k) for k in (1, 2, 30)])
+    got = stream_features(stream)
+    assert [r.N for r in got] == [1, 2, 30] and all(r.texture() == (0, 0) for r in got)
+    assert as_texture_reference(stream) == [(0, 0)] * 3
+    assert pair_features(np.full((1, 1, 3), 200, np.uint8), np.zeros((1, 1, 3), np.uint8)).texture() == (0, 0)
+    for value in (0, 17, 255):
+        flat = np.full((13, 29, 3), value, np.uint8)
+        assert pair_features(flat, flat).texture() == (0, 0)
+    # Grey steps of 255 between every pair: the largest T, which fits 20 bits.
+    stripes = np.zeros((7, 30, 3), np.uint8)
+    stripes.reshape(-1, 3)[::2] = 255
+    f = pair_features(stripes, stripes)
+    assert f.T_L == f.T_R == 255 << 12 == 1_044_480 < 2**20
+
+
+def test_texture_weighs_green_twice_and_only_within_a_line() -> None:
+    image = np.zeros((1, 22, 3), np.uint8)
+    image[0, 1] = (4, 4, 4)      # grey 4: steps 4 and 4 on the pairs (0, 1) and (1, 2)
+    image[0, 21] = (0, 255, 0)   # grey 127, alone in the second line: no pair
+    f = pair_features(image, image)
+    assert f.T_L == (8 << 12) // 20
+
+
+def test_equality_leaves_the_texture_to_an_explicit_check() -> None:
+    """A TEXTURE = 0 datapath reports T as 0; its bench compares whole results, so == must not see T."""
+    with_t = FrameFeatures(1, 2, 3, 4, 5, T_L=6, T_R=7)
+    assert with_t == FrameFeatures(1, 2, 3, 4, 5) and with_t.texture() == (6, 7)
+    assert with_t.as_dict()["T_L"] == 6

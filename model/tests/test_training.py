@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 """Training reproduces the shipped trees; the experiments produce the paper's tables from the committed data,
-on held-out scenes, with nothing of a test scene in its training folds."""
+on held-out scene families, with nothing of a test family in its training folds."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from cli_run import predstereo
 from predstereo.paths import INIT_DIR, REPO_ROOT
-from predstereo.training import evaluate as evaluation
+from predstereo.training import held_out as held_out_module
 from predstereo.training.evaluate import BASELINE_M, FOCAL_PX, SCHEMES, held_out_predictions, safety_buffer
 from predstereo.training.fit import fit_selection
 from predstereo.training.table import Table, load_table
@@ -87,10 +87,64 @@ def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path]) -> None
     assert set(result["confidence_mae_per_scheme"]) == set(SCHEMES)
     # The predictor's own label: the per-scheme figure for predstereo is the headline confidence error.
     assert result["confidence_mae_per_scheme"]["predstereo"] == pytest.approx(result["confidence_mae"])
-    assert [c["held_out"] for c in result["hyper_parameters"]["held_out_scenes"]] == table.scene_names
+    # The committed table has no family column: every scene is its own family, so the folds are the scenes.
+    assert result["families"] == table.family_names == table.scene_names
+    assert [c["held_out"] for c in result["hyper_parameters"]["held_out_families"]] == table.family_names
+    assert result["hyper_parameters"]["held_out_scenes"] == result["hyper_parameters"]["held_out_families"]
+    assert all(row["held_out_scenes"] == row["held_out_families"] for row in result["table3"].values())
+    assert "families" in result["protocol"]
     for name in ("evaluation.md", "table3.png", "table6.png", "table6_unseen_weather.png", "confidence.png", "low_conf.png",
-                 "safety_buffer.png", "feature_use.png", "selection_tree.png"):
+                 "safety_buffer.png", "feature_use.png", "selection_tree.png", "learning_curve.png"):
         assert (out / name).stat().st_size > 1000, name
+
+
+def test_evaluation_json_has_the_new_views(report: tuple[dict, Path]) -> None:
+    result, out = report
+    sets = result["feature_sets"]
+    assert list(sets) == ["paper", "texture", "predict_all"]
+    assert sets["paper"]["features"] == ["B_L", "K_L", "B_R", "K_R"] and len(sets["predict_all"]["features"]) == 13
+    assert not sets["texture"]["available"] and "make dataset" in sets["texture"]["reason"]  # the committed table predates T
+    for name in ("paper", "predict_all"):
+        s = sets[name]
+        assert set(s["table6"]) == {"cnn", "sgm", "cnn_sgm", "random", "perfect", "predictor"}
+        better = min(s["table6"]["cnn"]["mean"], s["table6"]["sgm"]["mean"])
+        closed = (better - s["table6"]["predictor"]["mean"]) / (better - s["table6"]["perfect"]["mean"])
+        assert s["gap_closed"] == pytest.approx(closed) and isinstance(s["selection_accuracy"], float)
+    assert sets["paper"]["table6"]["predictor"] == pytest.approx(result["table6"]["predstereo"])
+    curve = result["learning_curve"]
+    assert curve["sizes"] == [2, 4, 8, 11] and curve["draws"] >= 5 and list(curve["sets"]) == ["paper"]
+    assert all({"error_mean", "error_std", "gain_mean", "gain_std"} <= set(p) for p in curve["sets"]["paper"])
+    objectives = result["low_conf_objectives"]["paper"]
+    assert list(objectives) == ["mae", "low_conf"] and result["confidence_objective"] == "mae"
+    assert objectives["mae"]["precision"] == pytest.approx(result["low_conf"]["precision"])
+    assert objectives["low_conf"]["flagged"] > objectives["mae"]["flagged"]
+    assert all({"precision", "recall", "confidence_mae"} <= set(v) for v in objectives.values())
+    datasets = result["per_dataset"]
+    assert list(datasets) == ["KITTI", "Middlebury"] and sum(d["samples"] for d in datasets.values()) == result["samples"]
+    assert all(d["cnn_wins"] + d["sgm_wins"] == d["samples"] and set(d["picks_winner"]) == {"paper", "predict_all"}
+               for d in datasets.values())
+    assert set(result["per_family"]) == set(result["families"])
+    assert result["cnn_fine_tuning"]["cnn_on_fine_tuned"] is not None
+    assert {"precision", "recall"} <= set(result["bounds"]["low_conf_depth5_trained_on_test_table"])
+    md = (out / "evaluation.md").read_text()
+    for heading in ("Feature sets", "Learning curve", "by confidence objective", "Per source dataset", "Per scene family"):
+        assert heading in md
+
+
+def assert_close(committed: object, fresh: object, where: str) -> None:
+    """Equal structure, numbers equal to rounding (JSON keeps every digit, but float sums may differ in the last)."""
+    if isinstance(fresh, dict):
+        assert isinstance(committed, dict) and set(committed) == set(fresh), where
+        for key in fresh:
+            assert_close(committed[key], fresh[key], f"{where}.{key}")
+    elif isinstance(fresh, list):
+        assert isinstance(committed, list) and len(committed) == len(fresh), where
+        for i, (a, b) in enumerate(zip(committed, fresh, strict=True)):
+            assert_close(a, b, f"{where}[{i}]")
+    elif isinstance(fresh, float):
+        assert committed == pytest.approx(fresh), where
+    else:
+        assert committed == fresh, where
 
 
 def test_committed_reports_are_what_make_report_produces(report: tuple[dict, Path]) -> None:
@@ -102,6 +156,8 @@ def test_committed_reports_are_what_make_report_produces(report: tuple[dict, Pat
     for key in ("selection_accuracy", "crucial_accuracy", "confidence_mae", "samples", "scenes"):
         assert committed[key] == pytest.approx(result[key]), key
     assert committed["low_conf"] == pytest.approx(result["low_conf"])
+    for key in ("low_conf_objectives", "learning_curve", "feature_sets", "per_dataset"):
+        assert_close(committed[key], result[key], key)
 
 
 def synthetic_table(rng: np.random.Generator, scenes: int, per_scene: int, label_of: object) -> Table:
@@ -126,7 +182,9 @@ def synthetic_table(rng: np.random.Generator, scenes: int, per_scene: int, label
     x_arr = np.array(x, np.int64)
     err_a_arr, err_b_arr = np.array(err_a), np.array(err_b)
     label_arr = (err_b_arr < err_a_arr).astype(np.int64)
-    return Table(names, np.array(groups), np.array(scene_col), x_arr, x_arr.astype(float), err_a_arr, err_b_arr, label_arr,
+    # PredictAll sees the same four features (and nine constant columns in place of the float ones).
+    x_all = np.column_stack([x_arr, np.zeros((len(names), 9))]).astype(float)
+    return Table(names, np.array(groups), np.array(scene_col), x_arr, x_all, err_a_arr, err_b_arr, label_arr,
                  100 - np.minimum(err_a_arr, err_b_arr), "synthetic")
 
 
@@ -137,13 +195,14 @@ def test_held_out_scenes_leave_nothing_of_the_test_scene_in_training(monkeypatch
     coins = rng.integers(0, 2, 12)
     table = synthetic_table(rng, 12, 6, lambda s, row: coins[s])
     seen: list[set[str]] = []
-    choose = evaluation.choose_selection
+    choose = held_out_module.choose_selection
 
-    def recording_choose(train: Table, features: str = "x") -> tuple[dict, float]:
+    def recording_choose(train: Table, features: tuple = ("B_L", "K_L", "B_R", "K_R"), space: dict | None = None,
+                         cut: bool = True) -> tuple[dict, float]:
         seen.append(set(train.scenes.tolist()))
-        return choose(train, features)
+        return choose(train, features, space, cut)
 
-    monkeypatch.setattr(evaluation, "choose_selection", recording_choose)
+    monkeypatch.setattr(held_out_module, "choose_selection", recording_choose)
     held_out = held_out_predictions(table, "scene", workers=1)  # in this process, where the recorder is
     fold_scenes = [c["held_out"] for c in held_out.chosen]
     assert fold_scenes == table.scene_names
@@ -203,7 +262,7 @@ def test_train_and_evaluate_refuse_bad_tables(tmp_path: Path) -> None:
     keep = sorted({line.split(",")[scene] for line in lines[1:]})[:2]
     two_scenes.write_text("\n".join([lines[0], *[line for line in lines[1:] if line.split(",")[scene] in keep]]) + "\n")
     done = predstereo("evaluate", "--table", str(two_scenes), "--out", str(tmp_path / "r"))
-    assert done.returncode == 2 and "at least three scenes" in done.stderr and "Traceback" not in done.stderr
+    assert done.returncode == 2 and "at least three scene families" in done.stderr and "Traceback" not in done.stderr
     broken = tmp_path / "broken.csv"
     broken.write_text("sample,group\nx,clean\n")
     done = predstereo("train", "--table", str(broken), "--out", str(tmp_path / "t"))

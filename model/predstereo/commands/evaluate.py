@@ -10,7 +10,8 @@ from ..paths import REPO_ROOT
 
 
 def register(commands: argparse._SubParsersAction) -> None:
-    parser = commands.add_parser("evaluate", help="Table 3, Table 6, crucial frames, confidence, safety buffer -> reports/")
+    parser = commands.add_parser("evaluate", help="Table 3, Table 6, crucial frames, confidence, safety buffer, feature sets, "
+                                                  "learning curve -> reports/")
     parser.add_argument("--table", type=Path, default=REPO_ROOT / "data" / "default.csv")
     parser.add_argument("--out", type=Path, default=REPO_ROOT / "reports")
     parser.set_defaults(run=run)

@@ -19,6 +19,7 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--conf-min", type=int, default=DEFAULT_CONF_MIN, choices=range(256), metavar="0..255",
                         help=f"low_conf when confidence < this (CONF_MIN; default {DEFAULT_CONF_MIN})")
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    parser.add_argument("--texture", action="store_true", help="also print T_L and T_R (the trees read them whatever this says)")
     parser.set_defaults(run=run)
 
 
@@ -26,10 +27,14 @@ def run(args: argparse.Namespace) -> int:
     left, right, _ = read_pair(args)
     pair, names = read_tree(args)
     feats = pair_features(left, right)
-    got = predict(pair, feats.vector(), args.conf_min)
+    # T always goes in: a tree that tests T_L or T_R is scored as a TEXTURE = 1 build runs it.
+    got = predict(pair, feats.vector(), args.conf_min, texture=feats.texture())
     label, confidence, low = int(got.label[0]), int(got.confidence[0]), bool(got.low_conf[0])
+    shown = dict(zip(("B_L", "K_L", "B_R", "K_R"), feats.vector(), strict=True))
+    if args.texture:
+        shown.update({"T_L": feats.T_L, "T_R": feats.T_R})
     result = {
-        "features": dict(zip(("B_L", "K_L", "B_R", "K_R"), feats.vector(), strict=True)),
+        "features": shown,
         "N": feats.N,
         "label": label,
         "algorithm": names[label],

@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     if truth is not None and truth.shape != left.shape[:2]:
         raise InputError(f"{args.gt}: ground truth {truth.shape[1]}x{truth.shape[0]}, but the images are {left.shape[1]}x{left.shape[0]}")
     feats = pair_features(left, right)
-    got = predict(trees, feats.vector(), args.conf_min)
+    got = predict(trees, feats.vector(), args.conf_min, texture=feats.texture())
     label, confidence, low = int(got.label[0]), int(got.confidence[0]), bool(got.low_conf[0])
     algorithms = (Psmnet(), Sgbm())
     disparity = algorithms[label].compute(left, right)

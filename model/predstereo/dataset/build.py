@@ -25,8 +25,8 @@ from .sources import BasePair
 
 SEVERITIES = (1, 2, 3, 4, 5)
 COLUMNS = (
-    "sample", "group", "seed", "severity", "scene", "base", "width", "height", "B_L", "K_L", "B_R", "K_R", "N",
-    "brightness_L", "dark_pct_L", "brightness_R", "dark_pct_R", "err_a", "err_b", "density_a", "density_b",
+    "sample", "group", "seed", "severity", "scene", "family", "base", "width", "height", "B_L", "K_L", "B_R", "K_R", "N",
+    "T_L", "T_R", "brightness_L", "dark_pct_L", "brightness_R", "dark_pct_R", "err_a", "err_b", "density_a", "density_b",
     "label", "confidence", "contrast_L", "contrast_R", "homogeneity_L", "homogeneity_R", "ssim", "params",
 )
 
@@ -90,9 +90,11 @@ def label_row(plan: Plan, algo_a: Algorithm, algo_b: Algorithm, cache: Disparity
     label = int(score_b.error < score_a.error)  # ties go to A
     row = {
         "sample": plan.name, "group": plan.group, "seed": plan.seed, "severity": plan.severity,
-        "scene": plan.base.scene or plan.base.name, "base": plan.base.name,
+        "scene": plan.base.scene or plan.base.name, "family": plan.base.family or plan.base.scene or plan.base.name,
+        "base": plan.base.name,
         "width": pair.left.shape[1], "height": pair.left.shape[0],
         "B_L": feats.B_L, "K_L": feats.K_L, "B_R": feats.B_R, "K_R": feats.K_R, "N": feats.N,
+        "T_L": feats.T_L, "T_R": feats.T_R,
         "brightness_L": round(ref_l.brightness, 4), "dark_pct_L": round(ref_l.dark_percent, 4),
         "brightness_R": round(ref_r.brightness, 4), "dark_pct_R": round(ref_r.dark_percent, 4),
         "err_a": round(score_a.error, 4), "err_b": round(score_b.error, 4),

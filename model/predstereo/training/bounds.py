@@ -6,13 +6,17 @@
   table, and each scene on its own). CART is greedy, so this is not a proven
   optimum, but a tree that has seen its test frames is the most a held-out
   tree of the same depth on the same features can hope to match: when it
-  misses a target, the features, not the fitting, are what is short.
+  misses a target, the features, not the fitting, are what is short;
+* the same for `low_conf`: a depth-5 confidence tree fitted for its flag
+  (`confidence.py`, every criterion and weight of its grid, leaves of 1)
+  on the whole table, asked about the in-sample selection tree's label.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from .confidence import CONFIDENCE_GRIDS, confidence_inputs, fit_confidence, flag_balance, targets
 from .fit import fit_selection, grid
 from .table import Table
 
@@ -28,6 +32,25 @@ def in_sample_label(table: Table) -> np.ndarray:
         return np.full(len(table.names), table.label[0])
     candidates = [fit_selection(table, params).predict(table.x) for params in grid(ORACLE_GRID)]
     return min(candidates, key=lambda label: float(table.chosen_error(label).mean()))
+
+
+def low_conf_in_sample(table: Table, label: np.ndarray, conf_min: int = 50) -> dict[str, float | None]:
+    """Precision and recall (%) of the in-sample `low_conf` of the best-balanced depth-5 confidence tree."""
+    space = {**CONFIDENCE_GRIDS["low_conf"], "max_depth": [5], "min_samples_leaf": [1]}
+    rows = np.arange(len(table.names))
+    deserved = targets(table)[rows, label] < conf_min
+    best: tuple[float, dict[str, float | None]] = (-1.0, {"precision": None, "recall": None})
+    for params in grid(space):
+        inputs = confidence_inputs(table)
+        predicted = np.column_stack([fit_confidence(table, params).predict(x) for x in inputs])
+        flagged = np.floor(predicted[rows, label] + 0.5) < conf_min
+        hits = int((flagged & deserved).sum())
+        figures = {"precision": float(100 * hits / flagged.sum()) if flagged.any() else None,
+                   "recall": float(100 * hits / deserved.sum()) if deserved.any() else None}
+        balance = flag_balance(flagged, deserved)
+        if balance > best[0]:
+            best = (balance, figures)
+    return best[1]
 
 
 def per_scene_in_sample(table: Table) -> np.ndarray:
@@ -51,4 +74,5 @@ def bounds(table: Table, crucial_margin: float) -> dict:
         "depth5_trained_on_test_table": table.per_group(table.chosen_error(whole)),
         "depth5_trained_on_test_table_crucial_accuracy": table.crucial_accuracy(whole, crucial_margin),
         "depth5_trained_on_each_test_scene": table.per_group(per_scene_in_sample(table)),
+        "low_conf_depth5_trained_on_test_table": low_conf_in_sample(table, np.asarray(whole, np.int64)),
     }

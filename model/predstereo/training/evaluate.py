@@ -2,31 +2,35 @@
 """The paper's experiments on a labelled table, measured on data the trees never saw.
 
 Two held-out views, each nested (hyper-parameters chosen by cross-validation
-inside every training fold, never on the test fold):
+over the training part's own scene families inside every fold, never on the
+test fold; `held_out.py`):
 
-* **held-out scenes** (leave-one-scene-out, the headline): train on every
-  augmentation group of the other scenes, test on a scene never seen in any
-  crop, scale or weather. This is the paper's section 6.4 protocol (train on
-  the augmented dataset, test on unseen frames) without the leak of near
-  copies of a test frame in the training set.
+* **held-out families** (leave-one-family-out, the headline): train on every
+  augmentation group of the other families, test on a family never seen in
+  any crop, scale, weather or sibling view. Every scene of the test family is
+  out of training with it, so the `held_out_scenes` figures are these too.
+  This is the paper's section 6.4 protocol (train on the augmented dataset,
+  test on unseen frames) without the leak of near copies of a test frame, or
+  of its place, in the training set. A table without a family column counts
+  every scene as its own family.
 * **unseen weather** (leave-one-augmentation-group-out): the tree never sees
   fog when it is tested on fog; harsher, and the protocol of the paper's
   Table 3.
 
 Table 3: accuracy of six classifiers per held-out group, plus their
-accuracy on held-out scenes. Table 6: mean 3-pixel error per group of each
+accuracy on held-out families. Table 6: mean 3-pixel error per group of each
 scheme (the CNN alone, SGM alone, CNN then SGM for two frames, random,
 perfect, PredictAll, PredStereo). PredStereo is the exported integer tree
-run by the golden model, so its numbers are the hardware's.
+run by the golden model, so its numbers are the hardware's. Beside them:
+the same Table 6 for the paper's four features, the six with texture and
+PredictAll's (`feature_sets`), a learning curve over the number of training
+families, `low_conf` under both confidence objectives, and breakdowns per
+scene, family and source dataset.
 """
 
 from __future__ import annotations
 
-import os
-from dataclasses import dataclass
-
 import numpy as np
-from joblib import Parallel, delayed
 from sklearn.ensemble import AdaBoostClassifier
 from sklearn.linear_model import LogisticRegression
 from sklearn.neighbors import KNeighborsClassifier
@@ -37,24 +41,28 @@ from sklearn.svm import SVC
 from sklearn.tree import DecisionTreeClassifier
 
 from ..errors import InputError
-from ..export import confidence_tree, selection_tree
-from ..predictor import DEFAULT_CONF_MIN, predict
-from ..treefiles import TreePair
+from ..predictor import DEFAULT_CONF_MIN
 from .bounds import bounds
-from .fit import SEED, choose_confidence, choose_selection, fit_confidence, fit_selection, splits_by
+from .breakdown import per_dataset, per_family, per_scene
+from .comparisons import feature_set_results, low_conf_objectives
+from .confidence import CONFIDENCE_OBJECTIVES, DEFAULT_OBJECTIVE
+from .feature_sets import PAPER, TEXTURE, predict_all_features
+from .fit import PREDICT_ALL_GRID, SEED, splits_by
+from .held_out import VIEWS, WORKERS, Predictions, SetPlan, fold_of, held_out_predictions
+from .learning_curve import DRAWS, learning_curve
 from .table import ALL_FEATURES, Table
+
+__all__ = ["BASELINE_M", "FOCAL_PX", "SCHEMES", "VIEWS", "WORKERS", "evaluate", "feature_use", "held_out_predictions",
+           "safety_buffer"]
 
 CRUCIAL_MARGIN = 5.0  # percentage points between the two algorithms' errors
 SCHEMES = ("cnn", "sgm", "cnn_sgm", "random", "perfect", "predict_all", "predstereo")
-VIEWS = {"scene": "held-out scenes (leave-one-scene-out)", "group": "unseen weather (leave-one-augmentation-group-out)"}
 # KITTI's camera (paper section 6.5) and the half-speedometer rule.
 BASELINE_M = 0.54
 FOCAL_PX = 721.0
 SPEED_KMH = 70.0
 BUFFER_S = 1.8
 DISTANCES_M = (10, 20, 30, 40, 50)
-# Outer folds run side by side, one per core (the results do not depend on it).
-WORKERS = min(2, os.cpu_count() or 1)
 # Scenes whose frames the PSMNet checkpoint was fine-tuned on (docs/DATASET.md).
 FINE_TUNED_PREFIX = "kitti2015-"
 
@@ -69,52 +77,6 @@ def classifiers() -> dict[str, object]:
     }
 
 
-def fold_of(table: Table, view: str) -> np.ndarray:
-    return table.scenes if view == "scene" else table.groups
-
-
-@dataclass
-class Predictions:
-    predstereo_label: np.ndarray
-    predstereo_confidence: np.ndarray
-    predict_all_label: np.ndarray
-    confidence_if: np.ndarray  # (n, 2): the hardware's confidence when the label is 0 (the CNN) and 1 (SGM)
-    chosen: list[dict]  # the hyper-parameters each outer fold chose
-
-
-def fold_predictions(table: Table, train_idx: np.ndarray, test_idx: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
-                                                                                          np.ndarray, dict]:
-    """One outer fold: hyper-parameters chosen on the training part only (nested), fit on it, predict the test part."""
-    train = table.subset(train_idx)
-    sel_params, _ = choose_selection(train)
-    conf_params, _ = choose_confidence(train)
-    all_params, _ = choose_selection(train, "x_all")
-    trees = TreePair(selection_tree(fit_selection(train, sel_params)), confidence_tree(fit_confidence(train, conf_params)))
-    x = table.x[test_idx]
-    got = predict(trees, x)
-    label_all = fit_selection(train, all_params, "x_all").predict(table.x_all[test_idx])
-    confidence_if = np.column_stack([trees.confidence.evaluate(np.column_stack([x, np.full(len(x), label)])) for label in (0, 1)])
-    return got.label, got.confidence, label_all, confidence_if, {"selection": sel_params, "confidence": conf_params,
-                                                                 "predict_all": all_params}
-
-
-def held_out_predictions(table: Table, view: str, workers: int = WORKERS) -> Predictions:
-    """Every sample predicted by trees that never saw its fold (its scene, or its augmentation group)."""
-    n = len(table.names)
-    label, confidence, label_all = np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64)
-    confidence_if = np.zeros((n, 2), np.int64)
-    splits = splits_by(fold_of(table, view))
-    if workers > 1:
-        results = Parallel(n_jobs=workers)(delayed(fold_predictions)(table, tr, te) for tr, te in splits)
-    else:
-        results = [fold_predictions(table, tr, te) for tr, te in splits]
-    chosen = []
-    for (_, test_idx), (fold_label, fold_conf, fold_all, fold_if, params) in zip(splits, results, strict=True):
-        label[test_idx], confidence[test_idx], label_all[test_idx], confidence_if[test_idx] = fold_label, fold_conf, fold_all, fold_if
-        chosen.append({"held_out": str(fold_of(table, view)[test_idx][0]), **params})
-    return Predictions(label, confidence, label_all, confidence_if, chosen)
-
-
 def held_out_accuracy(table: Table, model: object, view: str) -> np.ndarray:
     correct = np.zeros(len(table.names))
     for train_idx, test_idx in splits_by(fold_of(table, view)):
@@ -126,14 +88,17 @@ def held_out_accuracy(table: Table, model: object, view: str) -> np.ndarray:
     return correct
 
 
-def table3(table: Table, by_group: Predictions, by_scene: Predictions) -> dict[str, dict[str, float]]:
-    """Accuracy per held-out augmentation group (the paper's protocol), and `held_out_scenes`: on unseen scenes."""
+def table3(table: Table, by_group: Predictions, by_family: Predictions) -> dict[str, dict[str, float]]:
+    """Accuracy per held-out augmentation group (the paper's protocol), and on held-out families (`held_out_families`;
+    `held_out_scenes` is the same figure: each scene is held out with its family)."""
     out = {}
     for name, model in classifiers().items():
         out[name] = table.per_group(100 * held_out_accuracy(table, model, "group"))
-        out[name]["held_out_scenes"] = float(100 * held_out_accuracy(table, model, "scene").mean())
+        out[name]["held_out_families"] = float(100 * held_out_accuracy(table, model, "family").mean())
     out["DT"] = table.per_group(100 * (by_group.predstereo_label == table.label))
-    out["DT"]["held_out_scenes"] = float(100 * (by_scene.predstereo_label == table.label).mean())
+    out["DT"]["held_out_families"] = float(100 * (by_family.predstereo_label == table.label).mean())
+    for row in out.values():
+        row["held_out_scenes"] = row["held_out_families"]
     return out
 
 
@@ -162,21 +127,6 @@ def scheme_labels(table: Table, held_out: Predictions) -> dict[str, np.ndarray]:
 def table6(table: Table, held_out: Predictions) -> dict[str, dict[str, float]]:
     labels = scheme_labels(table, held_out)
     return {scheme: table.per_group(table.chosen_error(labels[scheme])) for scheme in SCHEMES}
-
-
-def per_scene(table: Table, held_out: Predictions) -> dict[str, dict[str, float | int]]:
-    """Held-out-scene errors per scene: who wins there, and what the predictor made of it."""
-    labels = scheme_labels(table, held_out)
-    out = {}
-    for scene in table.scene_names:
-        mask = table.scenes == scene
-        row: dict[str, float | int] = {"samples": int(mask.sum()), "cnn_wins": int((table.label[mask] == 0).sum()),
-                                       "sgm_wins": int((table.label[mask] == 1).sum())}
-        for scheme in ("cnn", "sgm", "perfect", "predstereo"):
-            row[scheme] = float(table.chosen_error(labels[scheme])[mask].mean())
-        row["selection_accuracy"] = float(100 * (held_out.predstereo_label[mask] == table.label[mask]).mean())
-        out[scene] = row
-    return out
 
 
 def selection_figures(table: Table, held_out: Predictions) -> dict[str, float | int | None]:
@@ -287,32 +237,57 @@ def fine_tuned_split(table: Table) -> dict[str, float | None]:
     }
 
 
-def evaluate(table: Table) -> dict:
-    if len(table.scene_names) < 3:
-        raise InputError(f"held-out-scene evaluation needs at least three scenes (two to cross-validate on in each fold); "
-                         f"the table has {table.scene_names}")
-    by_scene = held_out_predictions(table, "scene")
-    by_group = held_out_predictions(table, "group")
-    t6 = table6(table, by_scene)
-    t6_weather = table6(table, by_group)
+def family_plans(table: Table) -> dict[str, SetPlan]:
+    """The headline view fits the paper's four, the six with texture (where the table has T) and PredictAll, with
+    every confidence objective for the hardware sets (the default one first)."""
+    objectives = (DEFAULT_OBJECTIVE, *(o for o in CONFIDENCE_OBJECTIVES if o != DEFAULT_OBJECTIVE))
+    plans = {"paper": SetPlan(PAPER, objectives)}
+    if table.has_texture:
+        plans["texture"] = SetPlan(TEXTURE, objectives)
+    plans["predict_all"] = SetPlan(predict_all_features(table), space=PREDICT_ALL_GRID)
+    return plans
+
+
+def curve_sets(table: Table) -> dict[str, tuple[str, ...]]:
+    return {"paper": PAPER, **({"texture": TEXTURE} if table.has_texture else {})}
+
+
+def evaluate(table: Table, workers: int = WORKERS, curve_draws: int = DRAWS) -> dict:
+    if len(table.family_names) < 3:
+        raise InputError(f"held-out evaluation needs at least three scene families (two to cross-validate on in each fold); "
+                         f"the table has {table.family_names}")
+    by_family = held_out_predictions(table, "family", family_plans(table), workers)
+    weather_plans = {"paper": SetPlan(PAPER, (DEFAULT_OBJECTIVE,)),
+                     "predict_all": SetPlan(predict_all_features(table), space=PREDICT_ALL_GRID)}
+    by_group = held_out_predictions(table, "group", weather_plans, workers)
+    t6 = table6(table, by_family)
+    labels = scheme_labels(table, by_family)
     return {
-        "protocol": VIEWS["scene"],
-        "table3": table3(table, by_group, by_scene),
+        "protocol": VIEWS["family"],
+        "table3": table3(table, by_group, by_family),
         "table6": t6,
-        **selection_figures(table, by_scene),
+        **selection_figures(table, by_family),
         "crucial_margin": CRUCIAL_MARGIN,
-        **confidence_figures(table, by_scene),
-        "low_conf_sweep": low_conf_sweep(table, by_scene),
-        "table6_unseen_weather": t6_weather,
+        **confidence_figures(table, by_family),
+        "confidence_objective": DEFAULT_OBJECTIVE,
+        "low_conf_sweep": low_conf_sweep(table, by_family),
+        "low_conf_objectives": low_conf_objectives(table, by_family),
+        "feature_sets": feature_set_results(table, by_family, labels, CRUCIAL_MARGIN),
+        "learning_curve": learning_curve(table, curve_sets(table), curve_draws, workers),
+        "table6_unseen_weather": table6(table, by_group),
         "unseen_weather": {**selection_figures(table, by_group), **confidence_figures(table, by_group)},
-        "per_scene": per_scene(table, by_scene),
+        "per_scene": per_scene(table, labels),
+        "per_family": per_family(table, labels),
+        "per_dataset": per_dataset(table, labels, {name: pred.label for name, pred in by_family.sets.items()}),
         "bounds": bounds(table, CRUCIAL_MARGIN),
         "cnn_fine_tuning": fine_tuned_split(table),
-        "hyper_parameters": {"held_out_scenes": by_scene.chosen, "unseen_weather": by_group.chosen},
+        "hyper_parameters": {"held_out_families": by_family.chosen, "held_out_scenes": by_family.chosen,
+                             "unseen_weather": by_group.chosen},
         "feature_use": {name: float(100 * np.mean(np.array(v) > 0)) for name, v in feature_use(table).items()},
         "safety_buffer_ms": safety_buffer(t6),
         "samples": len(table.names),
         "scenes": len(table.scene_names),
         "scene_names": table.scene_names,
+        "families": table.family_names,
         "groups": table.group_names,
     }

@@ -1,36 +1,61 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Fitting the two trees, with hyper-parameters chosen by cross-validation over held-out scenes.
+"""Fitting the two trees, with hyper-parameters chosen by cross-validation over held-out scene families.
 
 What the selection tree is for is a low mean error, not a high accuracy: a
 frame where the two algorithms differ by 30 points matters 300 times more
 than one where they differ by 0.1. So each grid point is scored by the mean
 3-pixel error of the algorithm it picks on the held-out folds, and the grid
-offers sample weights proportional to that gap beside plain counts.
+offers sample weights proportional to that gap beside plain counts. Every
+depth of the grid is scored from one fit at depth 5 cut down (`truncate.py`,
+five times cheaper; the same trees up to how ties between equally good
+splits are broken).
 
-The folds are the scenes whenever the table has at least two: every crop,
-scale and augmentation of a scene stays on one side of a split, so the
-chosen hyper-parameters are the ones that generalise to an unseen scene.
-With one scene, the folds fall back to the augmentation groups.
+The folds are the scene families whenever the table names them (two or
+more): every crop, scale and augmentation of a scene, and every sibling
+view of the same place, stays on one side of a split, so the chosen
+hyper-parameters are the ones that generalise to an unseen place. A table
+without a family column folds by scene; one of a single scene by
+augmentation group.
 
-The confidence tree takes the four features and the label and predicts
-100 minus the error of *that* algorithm: in the hardware it is asked about
-the algorithm the selection tree chose, right or wrong, so it learns both
-answers for every frame (two rows per frame, one per label).
+The confidence tree takes the features and the label and predicts 100 minus
+the error of *that* algorithm: in the hardware it is asked about the
+algorithm the selection tree chose, right or wrong, so it learns both
+answers for every frame (two rows per frame, one per label). Two objectives
+(`CONFIDENCE_OBJECTIVES`): `mae`, the paper's, a tree of the lowest held-out
+mean absolute error; and `low_conf`, a tree whose `low_conf` flag is right,
+see `confidence.py`.
 """
 
 from __future__ import annotations
 
-import itertools
-from collections.abc import Callable
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from sklearn.model_selection import LeaveOneGroupOut
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
 
+from ..constants import FEATURE_NAMES
+from .confidence import CONFIDENCE_GRIDS, DEFAULT_OBJECTIVE, SEED, confidence_inputs, confidence_rows, confidence_score, fit_confidence
+from .search import cross_validate, fold_labels, grid, held_out_predictions_at, splits_by
 from .table import Table
 
-SEED = 0
+__all__ = [
+    "CONFIDENCE_GRID",
+    "SEED",
+    "SELECTION_GRID",
+    "Fitted",
+    "choose_confidence",
+    "choose_selection",
+    "confidence_rows",
+    "fit_confidence",
+    "fit_selection",
+    "fit_trees",
+    "fold_labels",
+    "grid",
+    "sample_weights",
+    "splits_by",
+]
+
 # The smallest weight a frame gets, so that a leaf of frames the two algorithms tie on still has a majority.
 WEIGHT_FLOOR = 0.01
 SELECTION_GRID = {
@@ -39,25 +64,9 @@ SELECTION_GRID = {
     "criterion": ["gini", "entropy"],
     "weighting": ["gap", "none"],
 }
-# The confidence is judged by its mean absolute error, which the median of a leaf (absolute_error) minimises.
-CONFIDENCE_GRID = {"max_depth": [1, 2, 3, 4, 5], "min_samples_leaf": [1, 5, 10, 20], "criterion": ["squared_error", "absolute_error"]}
-
-
-def grid(space: dict) -> list[dict]:
-    """Every combination, simplest (shallowest) first, so a tie goes to the simpler tree."""
-    keys = list(space)
-    return [dict(zip(keys, values, strict=True)) for values in itertools.product(*(space[k] for k in keys))]
-
-
-def fold_labels(table: Table) -> tuple[np.ndarray, str]:
-    """What the folds of a cross-validation on this table are: scenes if there are two or more, else groups."""
-    if len(table.scene_names) >= 2:
-        return table.scenes, "scene"
-    return table.groups, "augmentation group"
-
-
-def splits_by(labels: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-    return list(LeaveOneGroupOut().split(labels, groups=labels))
+CONFIDENCE_GRID = CONFIDENCE_GRIDS["mae"]
+# PredictAll's floats are a reference, not hardware: a coarser pruning grid halves the evaluation's dearest search.
+PREDICT_ALL_GRID = {**SELECTION_GRID, "min_samples_leaf": [1, 10]}
 
 
 def sample_weights(table: Table, weighting: str) -> np.ndarray:
@@ -68,63 +77,45 @@ def sample_weights(table: Table, weighting: str) -> np.ndarray:
     raise ValueError(f"unknown weighting {weighting!r}")
 
 
-def fit_selection(table: Table, params: dict, features: str = "x") -> DecisionTreeClassifier:
-    """A selection tree on the hardware features (`x`) or on every feature PredictAll may use (`x_all`)."""
+def fit_selection(table: Table, params: dict, features: Sequence[str] = FEATURE_NAMES) -> DecisionTreeClassifier:
+    """A selection tree on the named feature columns (the paper's four by default)."""
     tree_params = {k: v for k, v in params.items() if k != "weighting"}
     model = DecisionTreeClassifier(random_state=SEED, **tree_params)
-    return model.fit(getattr(table, features), table.label, sample_weight=sample_weights(table, params.get("weighting", "none")))
+    return model.fit(table.matrix(features), table.label, sample_weight=sample_weights(table, params.get("weighting", "none")))
 
 
-def confidence_rows(table: Table) -> tuple[np.ndarray, np.ndarray]:
-    """Every frame twice: asked about A (label 0) and about B (label 1), with that algorithm's confidence."""
-    n = len(table.names)
-    inputs = np.vstack([np.column_stack([table.x, np.zeros(n, np.int64)]), np.column_stack([table.x, np.ones(n, np.int64)])])
-    return inputs, np.concatenate([100.0 - table.err_a, 100.0 - table.err_b])
+def selection_score(table: Table, label: np.ndarray) -> float:
+    """Mean 3-pixel error of the algorithms `label` picks."""
+    return float(table.chosen_error(label).sum()) / len(table.names)
 
 
-def fit_confidence(table: Table, params: dict) -> DecisionTreeRegressor:
-    inputs, target = confidence_rows(table)
-    return DecisionTreeRegressor(random_state=SEED, **params).fit(inputs, target)
-
-
-def cross_validate(table: Table, space: dict, score: Callable[[Table, dict, Table], float]) -> tuple[dict, float]:
-    """The grid point with the lowest score pooled over the held-out folds (first one on a tie)."""
-    labels, _ = fold_labels(table)
-    splits = [(table.subset(tr), table.subset(te)) for tr, te in splits_by(labels)]
-    best, best_score = None, np.inf
-    for params in grid(space):
-        total = sum(score(train, params, test) for train, test in splits)
-        mean = total / len(table.names)
-        if mean < best_score - 1e-9:
-            best, best_score = params, mean
-    assert best is not None
-    return best, float(best_score)
-
-
-def selection_loss(features: str) -> Callable[[Table, dict, Table], float]:
-    def loss(train: Table, params: dict, test: Table) -> float:
-        if len(set(train.label.tolist())) < 2:
-            guess = np.full(len(test.names), train.label[0])
-        else:
-            guess = fit_selection(train, params, features).predict(getattr(test, features))
-        return float(test.chosen_error(guess).sum())
-
-    return loss
-
-
-def confidence_loss(train: Table, params: dict, test: Table) -> float:
-    inputs, target = confidence_rows(test)
-    return float(np.abs(fit_confidence(train, params).predict(inputs) - target).sum()) / 2
-
-
-def choose_selection(table: Table, features: str = "x") -> tuple[dict, float]:
+def choose_selection(table: Table, features: Sequence[str] = FEATURE_NAMES, space: dict | None = None,
+                     cut: bool = True) -> tuple[dict, float]:
     """Hyper-parameters of the lowest held-out mean chosen error, and that error (%)."""
-    return cross_validate(table, SELECTION_GRID, selection_loss(features))
+    return cross_validate(table, space or SELECTION_GRID, lambda train, params: fit_selection(train, params, features),
+                          lambda model, test: test.matrix(features), selection_score, cut)
 
 
-def choose_confidence(table: Table) -> tuple[dict, float]:
-    """Hyper-parameters of the lowest held-out mean absolute confidence error, and that error (points)."""
-    return cross_validate(table, CONFIDENCE_GRID, confidence_loss)
+def choose_confidence(table: Table, features: Sequence[str] = FEATURE_NAMES, objective: str = DEFAULT_OBJECTIVE,
+                      selection_params: dict | None = None, space: dict | None = None, cut: bool = True) -> tuple[dict, float]:
+    """Hyper-parameters of the best held-out confidence score (`confidence_score`), and that score.
+
+    The `low_conf` objective is scored on the algorithm the selection tree
+    (`selection_params`, fitted on each inner training part) picks for each held-out frame."""
+    chosen = None
+    if objective != "mae":
+        params = selection_params or {"max_depth": 1, "weighting": "none"}
+        chosen = held_out_predictions_at(table, params, lambda train, p: fit_selection(train, p, features),
+                                         lambda model, test: test.matrix(features))
+
+    def predict_inputs(model: object, test: Table) -> list[np.ndarray]:
+        return confidence_inputs(test, features)
+
+    def score(test: Table, predicted: np.ndarray) -> float:
+        return confidence_score(test, predicted, objective, chosen)
+
+    return cross_validate(table, space or CONFIDENCE_GRIDS[objective], lambda train, params: fit_confidence(train, params, features),
+                          predict_inputs, score, cut)
 
 
 @dataclass(frozen=True)
@@ -134,12 +125,14 @@ class Fitted:
     selection_params: dict
     confidence_params: dict
     selection_cv_error: float
-    confidence_cv_mae: float
+    confidence_cv_mae: float  # the objective's score: the mean absolute error (`mae`), 1 - min(precision, recall) (`low_conf`)
     folds: str
+    features: tuple[str, ...] = FEATURE_NAMES
+    confidence_objective: str = DEFAULT_OBJECTIVE
 
 
-def fit_trees(table: Table) -> Fitted:
-    sel_params, sel_score = choose_selection(table)
-    conf_params, conf_score = choose_confidence(table)
-    return Fitted(fit_selection(table, sel_params), fit_confidence(table, conf_params), sel_params, conf_params,
-                  sel_score, conf_score, fold_labels(table)[1])
+def fit_trees(table: Table, features: Sequence[str] = FEATURE_NAMES, confidence_objective: str = DEFAULT_OBJECTIVE) -> Fitted:
+    sel_params, sel_score = choose_selection(table, features)
+    conf_params, conf_score = choose_confidence(table, features, confidence_objective, sel_params)
+    return Fitted(fit_selection(table, sel_params, features), fit_confidence(table, conf_params, features), sel_params, conf_params,
+                  sel_score, conf_score, fold_labels(table)[1], tuple(features), confidence_objective)

@@ -13,6 +13,7 @@ from ..constants import FEATURE_NAMES
 from ..figures import plt, save_figure
 from .evaluate import DISTANCES_M, SCHEMES, evaluate, feature_use
 from .fit import fit_trees
+from .report_sections import extra_sections, learning_curve_figure
 from .table import ALL_FEATURES, Table, load_table
 
 PAPER_TABLE3_MEAN = {"MLP": 73.8, "SVM": 74.28, "KNN": 73.1, "LR": 74.8, "AdaBoost": 77.1, "DT": 82.5}
@@ -85,6 +86,14 @@ def scene_table(per_scene: dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
+def fine_tuning_lines(split: dict) -> list[str]:
+    if split["cnn_on_fine_tuned"] is None:
+        return ["No frame of the table is from the scenes the CNN's checkpoint was fine-tuned on."]
+    return [f"The CNN's checkpoint was fine-tuned on KITTI 2015 ({', '.join(split['fine_tuned_scenes'])}): its error there "
+            f"{split['cnn_on_fine_tuned']:.2f} %, elsewhere {split['cnn_elsewhere']:.2f} % (SGM {split['sgm_on_fine_tuned']:.2f} % "
+            f"and {split['sgm_elsewhere']:.2f} %)."]
+
+
 def percent(value: float | None) -> str:
     return "n/a" if value is None else f"{value:.1f} %"
 
@@ -111,8 +120,12 @@ def bounds_lines(result: dict) -> list[str]:
         f"| depth-5 tree trained on the whole table, scored on it (crucial-frame accuracy "
         f"{percent(b['depth5_trained_on_test_table_crucial_accuracy'])}) | {b['depth5_trained_on_test_table']['mean']:.2f} |",
         f"| depth-5 tree per scene, trained on that scene, scored on it | {b['depth5_trained_on_each_test_scene']['mean']:.2f} |",
-        f"| PredStereo on held-out scenes | {t6['predstereo']['mean']:.2f} |",
+        f"| PredStereo on held-out families | {t6['predstereo']['mean']:.2f} |",
         f"| the better single algorithm | {min(t6['cnn']['mean'], t6['sgm']['mean']):.2f} |",
+        "",
+        f"`low_conf` of a depth-5 confidence tree fitted for its flag on the whole table and scored on it (the most a held-out "
+        f"one on these four features can hope for): precision {percent(b['low_conf_depth5_trained_on_test_table']['precision'])}, "
+        f"recall {percent(b['low_conf_depth5_trained_on_test_table']['recall'])}.",
     ]
 
 
@@ -122,7 +135,7 @@ def confidence_figure(table: Table, path: Path, mae: dict[str, float]) -> None:
     ax.bar(range(len(groups) + 1), [mae[g] for g in [*groups, "mean"]], color="tab:purple")
     ax.set_xticks(range(len(groups) + 1), [*groups, "mean"])
     ax.set_ylabel("mean absolute error (points)")
-    ax.set_title("Confidence error per group on held-out scenes")
+    ax.set_title("Confidence error per group on held-out families")
     save_figure(fig, path)
 
 
@@ -152,16 +165,18 @@ def write_reports(table_path: Path, out: Path) -> dict:
     (out / "evaluation.json").write_text(json.dumps(result, indent=2) + "\n")
     groups = table.group_names
     weather = result["unseen_weather"]
-    t3_groups = [*groups, "held_out_scenes"]
+    t3_groups = [*groups, "held_out_families"]
     md = [
         "# PredStereo evaluation",
         "",
-        f"Table: `{table_path.name}`, {result['samples']} samples of {result['scenes']} scenes, groups {', '.join(groups)}.",
-        "Every figure is measured on frames the trees never saw, with hyper-parameters chosen by cross-validation inside",
-        "each training fold: on **held-out scenes** (leave-one-scene-out; every crop, scale and augmentation of the test scene",
-        "is out of the training set) unless it says **unseen weather** (leave-one-augmentation-group-out).",
+        f"Table: `{table_path.name}`, {result['samples']} samples of {result['scenes']} scenes in {len(result['families'])} "
+        f"scene families, groups {', '.join(groups)}.",
+        "Every figure is measured on frames the trees never saw, with hyper-parameters chosen by cross-validation over the",
+        "training part's own families inside each fold: on **held-out families** (leave-one-family-out; every crop, scale,",
+        "augmentation and sibling view of the test family's scenes is out of the training set; a table without a family",
+        "column counts each scene as its own family) unless it says **unseen weather** (leave-one-augmentation-group-out).",
         "",
-        "## Table 6 — mean 3-pixel error (%) of each scheme, held-out scenes",
+        "## Table 6 — mean 3-pixel error (%) of each scheme, held-out families",
         "",
         markdown_table({s: result["table6"][s] for s in SCHEMES}, groups, 2, PAPER_TABLE6_MEAN),
         "",
@@ -175,11 +190,14 @@ def write_reports(table_path: Path, out: Path) -> dict:
         "Confidence error per scheme (points; the confidence tree asked about the algorithm each Table 6 scheme runs): "
         + ", ".join(f"{s} {v:.1f}" for s, v in result["confidence_mae_per_scheme"].items()) + ".",
         "",
+        *fine_tuning_lines(result["cnn_fine_tuning"]),
+        "",
+        *extra_sections(result),
         "## What these features can reach",
         "",
         *bounds_lines(result),
         "",
-        "## Per scene (held-out scenes)",
+        "## Per scene (held-out families)",
         "",
         scene_table(result["per_scene"]),
         "",
@@ -192,12 +210,12 @@ def write_reports(table_path: Path, out: Path) -> dict:
         "",
         "## Table 3 — selection accuracy (%) of classifiers on B_L, K_L, B_R, K_R",
         "",
-        "Per held-out augmentation group (the paper's protocol); `held_out_scenes` is the accuracy over every frame when",
-        "each scene is held out in turn.",
+        "Per held-out augmentation group (the paper's protocol); `held_out_families` is the accuracy over every frame when",
+        "each scene family is held out in turn (`held_out_scenes` in evaluation.json is the same figure).",
         "",
         markdown_table(result["table3"], t3_groups, 1, PAPER_TABLE3_MEAN),
         "",
-        "## Safety buffer (ms cut from 1.8 s at 70 km/h, held-out scenes)",
+        "## Safety buffer (ms cut from 1.8 s at 70 km/h, held-out families)",
         "",
         "| scheme | " + " | ".join(f"{z} m" for z in DISTANCES_M) + " |",
         "|---|" + "---|" * len(DISTANCES_M),
@@ -211,9 +229,9 @@ def write_reports(table_path: Path, out: Path) -> dict:
         "",
     ]
     (out / "evaluation.md").write_text("\n".join(md))
-    bar_chart(result["table3"], t3_groups, "Table 3: selection accuracy per held-out group, and over held-out scenes", "accuracy (%)",
-              out / "table3.png")
-    bar_chart({s: result["table6"][s] for s in SCHEMES}, groups, "Table 6: mean 3-pixel error per group, held-out scenes",
+    bar_chart(result["table3"], t3_groups, "Table 3: selection accuracy per held-out group, and over held-out families",
+              "accuracy (%)", out / "table3.png")
+    bar_chart({s: result["table6"][s] for s in SCHEMES}, groups, "Table 6: mean 3-pixel error per group, held-out families",
               "3-pixel error (%)", out / "table6.png")
     bar_chart({s: result["table6_unseen_weather"][s] for s in SCHEMES}, groups,
               "Table 6, unseen weather: mean 3-pixel error per held-out group", "3-pixel error (%)", out / "table6_unseen_weather.png")
@@ -222,4 +240,5 @@ def write_reports(table_path: Path, out: Path) -> dict:
     safety_figure(result["safety_buffer_ms"], out / "safety_buffer.png")
     feature_figure(table, out / "feature_use.png")
     tree_figure(table, out / "selection_tree.png")
+    learning_curve_figure(result["learning_curve"], out / "learning_curve.png")
     return result
