@@ -115,6 +115,7 @@ train: $(STAMP)
 
 report: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo evaluate --table data/default.csv --out reports
+	$(PY) -m predstereo.readme_gen
 
 sim: $(STAMP) $(if $(filter icarus,$(SIM)),check-icarus)
 	$(VENV_ENV) $(PY) -m predstereo sim --sim $(SIM) --profile $(PROFILE) --front $(FRONT) $(if $(READ_LATENCY),--read-latency $(READ_LATENCY)) $(if $(LEFT),--left $(LEFT)) $(if $(RIGHT),--right $(RIGHT))
