@@ -14,7 +14,6 @@ from cocotb.triggers import FallingEdge
 from predstereo.predictor import predict
 from predstereo.sim.bench import bench_params, start_clock_and_reset
 from predstereo.sim.randtree import arbitrary_tree, fitted_pair
-from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from predstereo.sim.timing import predictor_clocks
 from predstereo.treefiles import TreePair, node_words
@@ -65,7 +64,9 @@ async def passes_match(dut: object) -> None:
             assert int(dut.valid.value) == 0, "valid is a one-clock pulse"
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("tree", ["PARALLEL", "WALK"])
+# Icarus runs the parallel tree in make test and the walk in make test-all (tb/tree_walk runs the walk on both).
+@pytest.mark.parametrize(("tree", "sim"), [("PARALLEL", "icarus"), ("PARALLEL", "verilator"), ("WALK", "verilator"),
+                                           pytest.param("WALK", "icarus", marks=pytest.mark.slow)],
+                         ids=["PARALLEL-icarus", "PARALLEL-verilator", "WALK-verilator", "WALK-icarus"])
 def test_predictor(sim: str, tree: str) -> None:
     run("predstereo_predictor", __file__, sim, {"TREE": tree})

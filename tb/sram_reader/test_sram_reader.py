@@ -286,9 +286,13 @@ async def reset_mid_frame(dut: object) -> None:
     await tb.read_frame(tb.random_frame(90, "bursts"))
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("issue_ahead", [1, 0])
-@pytest.mark.parametrize("latency", [1, 2])
+# Every form on Verilator; on Icarus the speed profile's (latency 1, the ring) in make test, the rest in make test-all.
+READER_RUNS = [pytest.param(latency, issue_ahead, sim, id=f"{latency}-{issue_ahead}-{sim}",
+                            marks=[pytest.mark.slow] if sim == "icarus" and (latency, issue_ahead) != (1, 1) else [])
+               for sim in SIMULATORS for issue_ahead in (1, 0) for latency in (1, 2)]
+
+
+@pytest.mark.parametrize(("latency", "issue_ahead", "sim"), READER_RUNS)
 def test_sram_reader(sim: str, latency: int, issue_ahead: int) -> None:
     """Both forms (ISSUE_AHEAD 1: the ring, the speed profile's; 0: the bypass, the area profile's): the same
     beats, a beat every clock at full speed, the first beat top_build.reader_first_beat clocks after the start."""

@@ -14,11 +14,10 @@ import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.sim.bench import start_clock_and_reset
 from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
-from predstereo.sim.runner import SIMULATORS
 from predstereo.sim.stimulus import bench_rng
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-from tb_support import pack, run
+from tb_support import ICARUS_SLOW, pack, run
 
 TREES_PER_KIND = 12
 # Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their
@@ -95,6 +94,7 @@ async def arbitrary_register_contents(dut: object) -> None:
         await check_tree(dut, tree, x, rng)
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
+# Icarus in make test-all: the tree is also proven against the walk (formal/tree.sby).
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
 def test_tree(sim: str) -> None:
     run("predstereo_tree", __file__, sim)
