@@ -78,6 +78,8 @@ module top_latency_check #(
   wire                        probe_block_reset;  // dut.block_reset_q: the block is being reset
   wire                        probe_soft_reset;   // dut.soft_reset: a soft reset's clock
   wire                        probe_pass;         // dut.pass_q: a beat taken now goes to the datapath
+  wire                        probe_in_frame;     // dut.in_frame_q: a frame's beats have begun, its tlast not yet taken
+  wire                        probe_discard;      // dut.discard_q: the rest of a frame cut by a soft reset is being dropped
   // Where the frames inside are, for the induction's count invariant.
   wire [1:0]                  probe_pending;      // line interface pending_q: last beat in, not handed to the finaliser
   wire                        probe_start;        // frame_acc start_q: handed over, the finaliser starts
@@ -96,6 +98,23 @@ module top_latency_check #(
   wire quiet    = !(rst || probe_block_reset);
   wire taken    = probe_pass && s_axis_tvalid && s_axis_tready && s_axis_tlast;
   wire answered = result_valid && (count_q != 3'd0);
+
+  // A frame cut by a soft reset: from the soft reset's clock on, while it
+  // was open, up to and including its tlast, none of its beats reaches the
+  // datapath (they are taken and dropped). `rst` ends the cut (the source
+  // is reset with the block).
+  wire hs = s_axis_tvalid && s_axis_tready;
+  reg  open_q = 1'b0, cut_q = 1'b0;
+  always @(posedge clk) begin
+    if (rst) begin
+      open_q <= 1'b0;
+      cut_q  <= 1'b0;
+    end else begin
+      if (hs) open_q <= !s_axis_tlast;
+      if (probe_soft_reset)           cut_q <= open_q;
+      else if (hs && s_axis_tlast)    cut_q <= 1'b0;
+    end
+  end
 
   reg [2:0]                 count_q = 3'd0;            // frames taken, not yet answered
   reg [SLOTS*AGE_WIDTH-1:0] ages_q;                    // slot 0 the oldest, each its clocks since its handshake
@@ -201,6 +220,10 @@ module top_latency_check #(
       for (o = 0; o + 1 < SLOTS; o = o + 1)
         if (o + 1 < count_q) assert (ages_q[o*AGE_WIDTH +: AGE_WIDTH] > ages_q[(o+1)*AGE_WIDTH +: AGE_WIDTH]);
       assert (count_q <= 3'd4);                        // no more frames inside than the design can hold
+      // A cut frame's remaining beats never pass; the harness's view of the
+      // open and cut frame is the top's own state.
+      assert (open_q == probe_in_frame && cut_q == probe_discard);
+      if (cut_q) assert (!probe_pass);
       // The datapath takes a beat exactly when one passes the top's handshake.
       assert (probe_beat_in == (probe_pass && s_axis_tvalid && s_axis_tready));
       // No result without a frame, from the first clock after rst on (and

@@ -95,20 +95,24 @@ class ResetBench:
         await FallingEdge(self.dut.clk)
         self.dut.frame_start.value = 0
 
-    async def reset_at(self, clock: int, sending: cocotb.Task | None = None) -> None:
-        """The reset, taking effect in `clock`; with `rst`, the stream source is reset too."""
+    async def reset_at(self, clock: int, sending: cocotb.Task | None = None) -> int:
+        """The reset, taking effect in `clock`; with `rst`, the stream source is reset too. Returns the
+        last clock whose result belongs before the reset: the soft reset's own clock (the register file
+        took that result a clock earlier, before the soft reset cleared it), or the clock before `rst`."""
         while cycle() < clock - (2 if self.kind == "soft" else 1):  # an APB write is logged two falling edges on
             await FallingEdge(self.dut.clk)
         if self.kind == "soft":
             await self.tb.apb.write(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)
-            return
+            return cycle()
         if sending is not None and not self.sram:
             sending.cancel()
             self.dut.s_axis_tvalid.value = 0
             self.dut.s_axis_tlast.value = 0
+        mark = cycle()
         self.dut.rst.value = 1
         await FallingEdge(self.dut.clk)
         self.dut.rst.value = 0
+        return mark
 
     async def idle(self) -> None:
         """Until the front end has nothing left of A: the reader idle, the stream sent."""
@@ -142,8 +146,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
         # `offset` clocks later, or before it.
         start = cycle() + 3
         if offset < 0:
-            await bench.reset_at(start + offset)
-            before = len(bench.tb.monitor.results)
+            mark = await bench.reset_at(start + offset)
             while cycle() < start - 1:
                 await FallingEdge(dut.clk)
             await bench.present(a)
@@ -151,8 +154,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
             while cycle() < start - 1:
                 await FallingEdge(dut.clk)
             sending = cocotb.start_soon(bench.present(a))
-            await bench.reset_at(start + offset, sending)
-            before = len(bench.tb.monitor.results)
+            mark = await bench.reset_at(start + offset, sending)
             if not sending.done():
                 await sending
         await bench.idle()
@@ -165,6 +167,8 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
         # finaliser, up to the proven bound); every earlier result is older. A little longer shows
         # that nothing follows it.
         due = bench.tb.source.handshakes[-1] + bench.latency
+        # Counted only now: the monitor logs a result at the falling edge the reset returned on.
+        before = sum(result.cycle <= mark for result in bench.tb.monitor.results)
         results = bench.tb.monitor.results
         while cycle() < due + bench.bound and not (len(results) > before and results[-1].cycle >= due):
             await FallingEdge(dut.clk)
@@ -182,7 +186,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
         assert len(after) <= 2, f"{where}: {len(after)} results after the reset"
         if len(after) == 2:
             assert (after[0].label, after[0].confidence) == expected_result(a), f"{where}: {after[0]} is not A's result"
-        assert registers["FRAME_COUNT"] == len(after), f"{where}: FRAME_COUNT {registers['FRAME_COUNT']}, {len(after)} results"
+        assert registers["FRAME_COUNT"] == len(after), f"{where}: FRAME_COUNT {registers['FRAME_COUNT']}, results after it {after}"
     dut._log.info("%s reset at %d offsets, B exact after each", bench.kind, len(offsets))
 
 

@@ -425,6 +425,13 @@ MUTANTS: tuple[Mutant, ...] = (
         "a reset term dropped: a result in flight at a soft reset comes out",
     ),
     Mutant(
+        "top_cut_frame_kept",
+        "predstereo_top.v",
+        "soft_reset ? in_frame_q :",
+        "soft_reset ? 1'b0 :",
+        "a frame cut by a soft reset not dropped: its remaining beats form a frame of their own",
+    ),
+    Mutant(
         "top_valid_rst",
         "predstereo_top.v",
         "if (rst || block_reset_q || soft_reset) valid_q <= 1'b0;",
