@@ -61,8 +61,11 @@ $(CNN_STAMP): $(STAMP)
 
 cnn: $(CNN_STAMP)
 
+# SOURCE=all builds the table of every shipped scene (69 scenes, 38 families; DATASET_OUT=FILE.csv).
+SOURCE      ?= default
+DATASET_OUT ?= data/default.csv
 dataset: $(CNN_STAMP)
-	$(VENV_ENV) $(PY) -m predstereo dataset build --source default --out data/default.csv
+	$(VENV_ENV) $(PY) -m predstereo dataset build --source $(SOURCE) --out $(DATASET_OUT)
 
 $(SYNTH_STAMP): $(STAMP)
 	@$(SETUP) pip "pip install -e .[synth] (Yosys, nextpnr, Yices, sky130)" $(PY) -m pip install --quiet -e '.[synth]'

@@ -116,12 +116,12 @@ def test_kitti_and_middlebury_layouts(tmp_path: Path) -> None:
         bases_for("nowhere:/x")
 
 
-def test_default_source_is_every_shipped_scene_with_its_attribution() -> None:
+def test_the_all_source_is_every_shipped_scene_with_its_attribution() -> None:
     import json
 
-    from predstereo.dataset.sources import PIXEL_BUDGET
+    from predstereo.dataset.sources import PIXEL_BUDGET, all_bases
 
-    bases = default_bases()
+    bases = all_bases()
     shipped = sorted(p.name.removesuffix("_10.png") for p in (SCENES_DIR / "training" / "image_2").glob("*_10.png"))
     manifest = {s["name"]: s for s in json.loads((SCENES_DIR / "manifest.json").read_text())["scenes"]}
     assert len(shipped) == 68 and sorted(manifest) == shipped
@@ -140,9 +140,20 @@ def test_default_source_is_every_shipped_scene_with_its_attribution() -> None:
         assert words in readme, words
 
 
+def test_the_default_source_is_the_committed_tables_scenes() -> None:
+    from predstereo.dataset.sources import TABLE_PIXEL_BUDGET, TABLE_SCENES
+
+    bases = default_bases()
+    scenes = [b.scene for b in bases]
+    assert sorted(set(scenes)) == sorted(["motorcycle", *TABLE_SCENES])
+    assert all(scenes.count(s) == 2 for s in set(scenes)), "two base pairs a scene"
+    for base in bases:
+        assert base.left.shape[0] * base.left.shape[1] <= TABLE_PIXEL_BUDGET * 1.01
+
+
 def test_scaled_ground_truth_follows_the_image() -> None:
     """Halving a scene halves its disparities: a warp of the right view by the scaled truth still matches the left."""
-    (kitti,) = [b for b in default_bases() if b.scene == "kitti2015-000000"]
+    kitti = next(b for b in default_bases() if b.scene == "kitti2015-000000")
     assert kitti.left.shape[1] < 1242, "the scene is scaled down"
     rows, cols = np.nonzero(np.isfinite(kitti.truth))
     src = np.round(cols - kitti.truth[rows, cols]).astype(int)
