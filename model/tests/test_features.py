@@ -36,14 +36,19 @@ def test_image_path_equals_stream_path_and_reference(kind: str) -> None:
         assert as_tuples([direct]) == as_reference(stream)
 
 
-def test_protocol_errors_and_overflow_match_the_reference() -> None:
-    rng = np.random.default_rng(6)
+def protocol_error_stream(rng: np.random.Generator) -> Stream:
+    """Three frames of each protocol error, each followed by a clean frame."""
     streams = []
     for kind in PROTOCOL_ERRORS:
         for _ in range(3):
             streams.append(with_protocol_error(random_pair(rng, 3, int(rng.integers(1, 60))), kind, rng))
             streams.append(random_pair(rng, 2, 9))
-    stream = concat(streams)
+    return concat(streams)
+
+
+def test_protocol_errors_and_overflow_match_the_reference() -> None:
+    rng = np.random.default_rng(6)
+    stream = protocol_error_stream(rng)
     assert as_tuples(stream_features(stream)) == as_reference(stream)
     for width in (6, 8, 10):
         big = concat([random_pair(rng, 1, int(rng.integers(1, 2 << width))) for _ in range(12)])
@@ -123,12 +128,7 @@ def test_texture_image_path_equals_stream_path_and_reference(kind: str) -> None:
 
 def test_texture_over_protocol_errors_and_overflow_matches_the_reference() -> None:
     rng = np.random.default_rng(12)
-    streams = []
-    for kind in PROTOCOL_ERRORS:
-        for _ in range(3):
-            streams.append(with_protocol_error(random_pair(rng, 3, int(rng.integers(1, 60))), kind, rng))
-            streams.append(random_pair(rng, 2, 9))
-    stream = concat(streams)
+    stream = protocol_error_stream(rng)
     assert [r.texture() for r in stream_features(stream)] == as_texture_reference(stream)
     for width in (6, 8, 10):
         big = concat([random_pair(rng, 1, int(rng.integers(1, 2 << width))) for _ in range(12)])
