@@ -61,7 +61,7 @@ $(CNN_STAMP): $(STAMP)
 
 cnn: $(CNN_STAMP)
 
-# SOURCE=all builds the table of every shipped scene (69 scenes, 38 families; DATASET_OUT=FILE.csv).
+# SOURCE=kitti:DIR or middlebury:DIR builds a table of your own scenes (DATASET_OUT=FILE.csv).
 SOURCE      ?= default
 DATASET_OUT ?= data/default.csv
 dataset: $(CNN_STAMP)

@@ -116,12 +116,12 @@ def test_kitti_and_middlebury_layouts(tmp_path: Path) -> None:
         bases_for("nowhere:/x")
 
 
-def test_the_all_source_is_every_shipped_scene_with_its_attribution() -> None:
+def test_default_source_is_every_shipped_scene_with_its_attribution() -> None:
     import json
 
-    from predstereo.dataset.sources import PIXEL_BUDGET, all_bases
+    from predstereo.dataset.sources import PIXEL_BUDGET
 
-    bases = all_bases()
+    bases = default_bases()
     shipped = sorted(p.name.removesuffix("_10.png") for p in (SCENES_DIR / "training" / "image_2").glob("*_10.png"))
     manifest = {s["name"]: s for s in json.loads((SCENES_DIR / "manifest.json").read_text())["scenes"]}
     assert len(shipped) == 68 and sorted(manifest) == shipped
@@ -138,17 +138,6 @@ def test_the_all_source_is_every_shipped_scene_with_its_attribution() -> None:
     readme = (SCENES_DIR / "README.md").read_text()
     for words in ("CC BY-NC-SA 3.0", "CC BY-NC-SA 4.0", "Geiger", "Menze", "Schöps", "Scharstein", "Hirschmüller"):
         assert words in readme, words
-
-
-def test_the_default_source_is_the_committed_tables_scenes() -> None:
-    from predstereo.dataset.sources import TABLE_PIXEL_BUDGET, TABLE_SCENES
-
-    bases = default_bases()
-    scenes = [b.scene for b in bases]
-    assert sorted(set(scenes)) == sorted(["motorcycle", *TABLE_SCENES])
-    assert all(scenes.count(s) == 2 for s in set(scenes)), "two base pairs a scene"
-    for base in bases:
-        assert base.left.shape[0] * base.left.shape[1] <= TABLE_PIXEL_BUDGET * 1.01
 
 
 def test_scaled_ground_truth_follows_the_image() -> None:

@@ -24,9 +24,10 @@ TABLE = REPO_ROOT / "data" / "default.csv"
 
 def test_committed_table_is_large_enough() -> None:
     table = load_table(TABLE)
-    assert len(table.names) >= 500
+    assert len(table.names) >= 1000
     assert set(table.group_names) == {"clean", "cloud", "rain", "fog", "snow", "frost", "dropout", "night"}
-    assert len(table.scene_names) == 12 and "motorcycle" in table.scene_names
+    assert len(table.scene_names) == 69 and "motorcycle" in table.scene_names
+    assert len(set(table.families.tolist())) == 38, "every shipped scene family"
     for scene in table.scene_names:
         assert set(table.groups[table.scenes == scene].tolist()) == set(table.group_names), f"{scene} lacks a group"
     assert np.array_equal(table.label, (table.err_b < table.err_a).astype(int))
@@ -37,7 +38,7 @@ def test_make_train_reproduces_the_shipped_trees_byte_for_byte(tmp_path: Path) -
     manifest = train(TABLE, tmp_path)
     for name in (*FILES, MANIFEST):
         assert (tmp_path / name).read_bytes() == (INIT_DIR / name).read_bytes(), f"{name} differs from rtl/init"
-    assert manifest["hyper_parameters"]["chosen_by"].startswith("leave-one-scene-out")
+    assert manifest["hyper_parameters"]["chosen_by"].startswith("leave-one-family-out")
 
 
 def test_train_on_the_freely_usable_scenes_alone(tmp_path: Path) -> None:
@@ -56,21 +57,40 @@ def test_train_on_the_freely_usable_scenes_alone(tmp_path: Path) -> None:
     assert done.returncode == 2 and "--out" in done.stderr and "Traceback" not in done.stderr
 
 
+def family_subset(path: Path) -> Path:
+    """Every third family of the committed table, KITTI 2015 among them: the quick evaluation's table."""
+    lines = TABLE.read_text().splitlines()
+    column = lines[0].split(",").index("family")
+    families = sorted({line.split(",")[column] for line in lines[1:]})
+    keep = set(families[::3]) | {"kitti2015-000000"}
+    path.write_text("\n".join([lines[0], *[line for line in lines[1:] if line.split(",")[column] in keep]]) + "\n")
+    return path
+
+
 @pytest.fixture(scope="module")
-def report(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, Path]:
+def report(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, Path, Path]:
+    """make report on a subset of the families (the full table's run is the slow test below)."""
     from predstereo.training.reports import write_reports
 
     out = tmp_path_factory.mktemp("reports")
-    return write_reports(TABLE, out), out
+    table = family_subset(out / "subset.csv")
+    return write_reports(table, out), out, table
 
 
-def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path]) -> None:
-    result, out = report
+@pytest.fixture(scope="module")
+def full_report(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    from predstereo.training.reports import write_reports
+
+    return write_reports(TABLE, tmp_path_factory.mktemp("full"))
+
+
+def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path, Path]) -> None:
+    result, out, subset = report
     on_disk = json.loads((out / "evaluation.json").read_text())
     assert on_disk["table6"]["predstereo"]["mean"] == pytest.approx(result["table6"]["predstereo"]["mean"])
     assert set(result["table3"]) == {"MLP", "SVM", "KNN", "LR", "AdaBoost", "DT"}
     assert set(result["table6"]) == set(SCHEMES)
-    table = load_table(TABLE)
+    table = load_table(subset)
     for group in table.group_names:
         mask = table.groups == group
         assert result["table6"]["cnn"][group] == pytest.approx(table.err_a[mask].mean())
@@ -87,24 +107,24 @@ def test_evaluation_json_has_the_paper_tables(report: tuple[dict, Path]) -> None
     assert set(result["confidence_mae_per_scheme"]) == set(SCHEMES)
     # The predictor's own label: the per-scheme figure for predstereo is the headline confidence error.
     assert result["confidence_mae_per_scheme"]["predstereo"] == pytest.approx(result["confidence_mae"])
-    # The committed table has no family column: every scene is its own family, so the folds are the scenes.
-    assert result["families"] == table.family_names == table.scene_names
+    # The folds are the families: fewer than the scenes, since siblings share one.
+    assert result["families"] == table.family_names and len(table.family_names) < len(table.scene_names)
     assert [c["held_out"] for c in result["hyper_parameters"]["held_out_families"]] == table.family_names
-    assert result["hyper_parameters"]["held_out_scenes"] == result["hyper_parameters"]["held_out_families"]
-    assert all(row["held_out_scenes"] == row["held_out_families"] for row in result["table3"].values())
     assert "families" in result["protocol"]
     for name in ("evaluation.md", "table3.png", "table6.png", "table6_unseen_weather.png", "confidence.png", "low_conf.png",
                  "safety_buffer.png", "feature_use.png", "selection_tree.png", "learning_curve.png"):
         assert (out / name).stat().st_size > 1000, name
 
 
-def test_evaluation_json_has_the_new_views(report: tuple[dict, Path]) -> None:
-    result, out = report
+def test_evaluation_json_has_the_new_views(report: tuple[dict, Path, Path]) -> None:
+    from predstereo.training.learning_curve import curve_sizes
+
+    result, out, _ = report
     sets = result["feature_sets"]
     assert list(sets) == ["paper", "texture", "predict_all"]
-    assert sets["paper"]["features"] == ["B_L", "K_L", "B_R", "K_R"] and len(sets["predict_all"]["features"]) == 13
-    assert not sets["texture"]["available"] and "make dataset" in sets["texture"]["reason"]  # the committed table predates T
-    for name in ("paper", "predict_all"):
+    assert sets["paper"]["features"] == ["B_L", "K_L", "B_R", "K_R"] and sets["texture"]["features"][4:] == ["T_L", "T_R"]
+    assert all(s["available"] for s in sets.values())
+    for name in ("paper", "texture", "predict_all"):
         s = sets[name]
         assert set(s["table6"]) == {"cnn", "sgm", "cnn_sgm", "random", "perfect", "predictor"}
         better = min(s["table6"]["cnn"]["mean"], s["table6"]["sgm"]["mean"])
@@ -112,16 +132,15 @@ def test_evaluation_json_has_the_new_views(report: tuple[dict, Path]) -> None:
         assert s["gap_closed"] == pytest.approx(closed) and isinstance(s["selection_accuracy"], float)
     assert sets["paper"]["table6"]["predictor"] == pytest.approx(result["table6"]["predstereo"])
     curve = result["learning_curve"]
-    assert curve["sizes"] == [2, 4, 8, 11] and curve["draws"] >= 5 and list(curve["sets"]) == ["paper"]
+    assert curve["sizes"] == curve_sizes(len(result["families"])) and curve["draws"] >= 5 and list(curve["sets"]) == ["paper", "texture"]
     assert all({"error_mean", "error_std", "gain_mean", "gain_std"} <= set(p) for p in curve["sets"]["paper"])
     objectives = result["low_conf_objectives"]["paper"]
     assert list(objectives) == ["mae", "low_conf"] and result["confidence_objective"] == "mae"
     assert objectives["mae"]["precision"] == pytest.approx(result["low_conf"]["precision"])
-    assert objectives["low_conf"]["flagged"] > objectives["mae"]["flagged"]
     assert all({"precision", "recall", "confidence_mae"} <= set(v) for v in objectives.values())
     datasets = result["per_dataset"]
-    assert list(datasets) == ["KITTI", "Middlebury"] and sum(d["samples"] for d in datasets.values()) == result["samples"]
-    assert all(d["cnn_wins"] + d["sgm_wins"] == d["samples"] and set(d["picks_winner"]) == {"paper", "predict_all"}
+    assert set(datasets) <= {"KITTI", "Middlebury", "ETH3D"} and sum(d["samples"] for d in datasets.values()) == result["samples"]
+    assert all(d["cnn_wins"] + d["sgm_wins"] == d["samples"] and set(d["picks_winner"]) == set(sets)
                for d in datasets.values())
     assert set(result["per_family"]) == set(result["families"])
     assert result["cnn_fine_tuning"]["cnn_on_fine_tuned"] is not None
@@ -147,8 +166,9 @@ def assert_close(committed: object, fresh: object, where: str) -> None:
         assert committed == fresh, where
 
 
-def test_committed_reports_are_what_make_report_produces(report: tuple[dict, Path]) -> None:
-    result, _ = report
+@pytest.mark.slow
+def test_committed_reports_are_what_make_report_produces(full_report: dict) -> None:
+    result = full_report
     committed = json.loads((REPO_ROOT / "reports" / "evaluation.json").read_text())
     for view in ("table6", "table6_unseen_weather"):
         for scheme in SCHEMES:

@@ -14,8 +14,8 @@ def register(commands: argparse._SubParsersAction) -> None:
     actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
     build = actions.add_parser("build", help="augment pairs, run both algorithms, score them, write a CSV")
     build.add_argument("--source", default="default",
-                       help="default (the committed table's 12 scenes), all (every shipped scene: 69 in 38 families), "
-                            "kitti:DIR or middlebury:DIR (default: default)")
+                       help="default (every shipped scene: 69 in 38 families), kitti:DIR or middlebury:DIR "
+                            "(default: default)")
     build.add_argument("--algo-a", default="psmnet", help="psmnet or dir:PATH of precomputed maps (default: psmnet)")
     build.add_argument("--algo-b", default="sgbm", help="sgbm or dir:PATH of precomputed maps (default: sgbm)")
     build.add_argument("--out", type=Path, required=True, metavar="FILE.csv")

@@ -1,20 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
 """Where the stereo pairs with ground truth come from: the shipped scenes, KITTI-layout folders, Middlebury 2014.
 
-Two sources read the shipped scenes:
-
-* `all`: every shipped scene, the motorcycle pair bundled with scikit-image
-  and the 68 KITTI, Middlebury and ETH3D pairs in `data/scenes/`, one base
-  pair each, scaled to a pixel budget so that the CNN costs about the same
-  on every one.
-* `default`: the scenes of the committed table, the motorcycle pair and
-  the first eleven pairs of `data/scenes/`, two base pairs each. It becomes
-  `all` once the 69-scene table is built and committed (docs/DATASET.md).
-
-Every base pair records its scene and its scene family (pairs of one place
-or one set of objects: ETH3D's `_l`/`_s` views of one rig frame,
-Middlebury's numbered siblings), so the evaluation can keep a whole family
-on one side of every split.
+The default source is every shipped scene: the motorcycle pair bundled with
+scikit-image and the 68 KITTI, Middlebury and ETH3D pairs in `data/scenes/`.
+Each scene gives one base pair, scaled to a pixel budget so that the CNN
+costs about the same on every one. Every base pair records its scene and its
+scene family (pairs of one place or one set of objects: ETH3D's `_l`/`_s`
+views of one rig frame, Middlebury's numbered siblings), so the evaluation
+can keep a whole family on one side of every split.
 """
 
 from __future__ import annotations
@@ -33,20 +26,12 @@ from ..paths import REPO_ROOT
 from .disparity_io import read_kitti_png, read_pfm
 
 SCENES_DIR = REPO_ROOT / "data" / "scenes"
-# About 4.5 s of PSMNet a sample on 2 cores: the `all` source's 1,035 samples build in
-# about 80 minutes from an empty cache (docs/DATASET.md).
+# About 3-4.5 s of PSMNet a sample on 2 cores: the default source's 1,035 samples build in
+# about 75 minutes from an empty cache (docs/DATASET.md has the measured time).
 PIXEL_BUDGET = 80_000
-# The committed table's budget, and its second base pair at 3/4 of the first one's scale.
-TABLE_PIXEL_BUDGET = 120_000
-TABLE_SECOND_SCALE = 0.75
-# The committed table's scenes beside the motorcycle pair.
-TABLE_SCENES = ("kitti2012-000000", "kitti2015-000000", "kitti2015-000001", "kitti2015-000046",
-                "middlebury2001-tsukuba", "middlebury2001-venus", "middlebury2003-cones", "middlebury2003-teddy",
-                "middlebury2005-reindeer", "middlebury2006-cloth3", "middlebury2006-wood2")
-# Seeds per augmentation group and base pair. `all`: 69 scenes, one base pair each, 2 seeds of
-# each of the 7 weather groups plus the clean pair, 69 x 15 = 1,035 samples; `default`: 12
-# scenes, two base pairs each, 3 seeds, 528 samples.
-DEFAULT_SEEDS = {"default": 3, "all": 2}
+# Seeds per augmentation group and base pair. 69 scenes, one base pair each, 2 seeds of each
+# of the 7 weather groups plus the clean pair: 69 x 15 = 1,035 samples.
+DEFAULT_SEEDS = {"default": 2}
 
 
 @dataclass(frozen=True)
@@ -82,23 +67,12 @@ def cropped(pair: BasePair, top: int, left_col: int, height: int, width: int, na
     return replace(pair, name=name, left=pair.left[window].copy(), right=pair.right[window].copy(), truth=pair.truth[window].copy())
 
 
-def at_scale(scene: BasePair, scale: float) -> BasePair:
-    name = f"{scene.scene}_s{round(100 * scale):03d}"
-    return replace(scene, name=name) if scale == 1.0 else scaled(scene, scale, name)
-
-
-def budget_base(scene: BasePair, budget: int = PIXEL_BUDGET) -> BasePair:
+def budget_base(scene: BasePair) -> BasePair:
     """The scene scaled to the pixel budget (never up)."""
     h, w = scene.left.shape[:2]
-    return at_scale(scene, min(1.0, (budget / (w * h)) ** 0.5))
-
-
-def table_bases(scene: BasePair) -> list[BasePair]:
-    """The committed table's two base pairs of a scene: at its budget, and at 3/4 of that scale."""
-    first = budget_base(scene, TABLE_PIXEL_BUDGET)
-    h, w = scene.left.shape[:2]
-    scale = min(1.0, (TABLE_PIXEL_BUDGET / (w * h)) ** 0.5)
-    return [first, at_scale(scene, scale * TABLE_SECOND_SCALE)]
+    scale = min(1.0, (PIXEL_BUDGET / (w * h)) ** 0.5)
+    name = f"{scene.scene}_s{round(100 * scale):03d}"
+    return replace(scene, name=name) if scale == 1.0 else scaled(scene, scale, name)
 
 
 def motorcycle_scene() -> BasePair:
@@ -110,15 +84,9 @@ def motorcycle_scene() -> BasePair:
                     "motorcycle", "motorcycle")
 
 
-def all_bases() -> list[BasePair]:
+def default_bases() -> list[BasePair]:
     """Every shipped scene, one base pair each: the motorcycle pair, then `data/scenes/` in name order."""
     return [budget_base(scene) for scene in (motorcycle_scene(), *kitti_scenes(SCENES_DIR))]
-
-
-def default_bases() -> list[BasePair]:
-    """The committed table's scenes, two base pairs each: the motorcycle pair, then TABLE_SCENES in name order."""
-    scenes = [motorcycle_scene(), *(s for s in kitti_scenes(SCENES_DIR) if s.scene in TABLE_SCENES)]
-    return [base for scene in scenes for base in table_bases(scene)]
 
 
 def scene_families(folder: Path) -> dict[str, str]:
@@ -176,11 +144,9 @@ def bases_for(source: str) -> tuple[list[BasePair], str]:
     """The base pairs of `default`, `kitti:DIR` or `middlebury:DIR`, and a description."""
     if source == "default":
         return default_bases(), "default"
-    if source == "all":
-        return all_bases(), "all"
     kind, _, folder = source.partition(":")
     if kind == "kitti" and folder:
         return list(kitti_bases(Path(folder))), source
     if kind == "middlebury" and folder:
         return list(middlebury_bases(Path(folder))), source
-    raise InputError(f"--source {source!r}: use default, all, kitti:DIR or middlebury:DIR")
+    raise InputError(f"--source {source!r}: use default, kitti:DIR or middlebury:DIR")
