@@ -61,7 +61,7 @@ def small_csv(path: Path, families: bool, texture: bool) -> Path:
     """Five scenes of the committed table, with made-up family (the two KITTI-2015 frames one family) and T columns."""
     with open(TABLE, newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["scene"] in SMALL_SCENES]
-    columns = list(rows[0])
+    columns = [c for c in rows[0] if c not in ("family", "T_L", "T_R")]
     if families:
         columns.insert(columns.index("scene") + 1, "family")
     if texture:
@@ -76,8 +76,8 @@ def small_csv(path: Path, families: bool, texture: bool) -> Path:
     return path
 
 
-def test_an_old_table_loads_with_every_scene_its_own_family_and_no_texture() -> None:
-    table = load_table(TABLE)
+def test_an_old_table_loads_with_every_scene_its_own_family_and_no_texture(tmp_path: Path) -> None:
+    table = load_table(small_csv(tmp_path / "old.csv", families=False, texture=False))
     assert not table.has_family_column and not table.has_texture
     assert np.array_equal(table.families, table.scenes) and table.family_names == table.scene_names
     assert fold_labels(table)[1] == "scene"
@@ -205,9 +205,11 @@ def test_a_tree_cut_at_depth_d_is_the_tree_fitted_to_depth_d(kind: str) -> None:
 def test_cut_search_chooses_as_the_full_search_on_the_committed_table() -> None:
     table = load_table(TABLE)
     table = table.subset(np.flatnonzero(np.isin(table.scenes, table.scene_names[:6])))
-    for features in (PAPER,):
-        assert choose_selection(table, features, cut=True) == choose_selection(table, features, cut=False)
-    assert choose_confidence(table, cut=True) == choose_confidence(table, cut=False)
+    # The same choice; the held-out score may differ in the last digit (the sums run in another order).
+    pairs = [(choose_selection(table, PAPER, cut=True), choose_selection(table, PAPER, cut=False)),
+             (choose_confidence(table, cut=True), choose_confidence(table, cut=False))]
+    for (cut_params, cut_score), (full_params, full_score) in pairs:
+        assert cut_params == full_params and cut_score == pytest.approx(full_score, rel=1e-12)
     fit_selection(table, {"max_depth": 2, "weighting": "gap"})
 
 
