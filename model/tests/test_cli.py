@@ -216,9 +216,19 @@ def test_predict_scores_a_six_feature_tree_as_a_texture_build(pair: tuple, tmp_p
 
 
 def test_train_with_texture_on_a_table_without_it_fails_in_one_line(tmp_path: Path) -> None:
+    import csv
+
     from predstereo.paths import REPO_ROOT
 
-    done = predstereo("train", "--table", str(REPO_ROOT / "data" / "default.csv"), "--out", str(tmp_path / "t"), "--features", "texture")
+    with open(REPO_ROOT / "data" / "default.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    old_table = tmp_path / "old.csv"  # a table from before the texture columns
+    with open(old_table, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=[c for c in rows[0] if c not in ("T_L", "T_R")], extrasaction="ignore",
+                                lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(rows)
+    done = predstereo("train", "--table", str(old_table), "--out", str(tmp_path / "t"), "--features", "texture")
     assert done.returncode == 2 and "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
     assert "T_L" in done.stderr and "make dataset" in done.stderr
     assert not (tmp_path / "t").exists()
