@@ -144,7 +144,13 @@ def test_evaluation_json_has_the_new_views(report: tuple[dict, Path, Path]) -> N
                for d in datasets.values())
     assert set(result["per_family"]) == set(result["families"])
     assert result["cnn_fine_tuning"]["cnn_on_fine_tuned"] is not None
-    assert {"precision", "recall"} <= set(result["bounds"]["low_conf_depth5_trained_on_test_table"])
+    bound_sets = result["bounds"]["feature_sets"]
+    assert set(bound_sets) == set(result["feature_sets"])
+    assert {"precision", "recall"} <= set(bound_sets["paper"]["low_conf_depth5_trained_on_test_table"])
+    assert bound_sets["predict_all"]["low_conf_depth5_trained_on_test_table"] is None
+    # The target closes a share of the gap: between the perfect predictor and the better single algorithm.
+    t6 = result["table6"]
+    assert t6["perfect"]["mean"] < result["bounds"]["target_mean"] < min(t6["cnn"]["mean"], t6["sgm"]["mean"])
     md = (out / "evaluation.md").read_text()
     for heading in ("Feature sets", "Learning curve", "by confidence objective", "Per source dataset", "Per scene family"):
         assert heading in md

@@ -69,13 +69,16 @@ def learning_curve_figure(curve: dict, path: Path) -> None:
     save_figure(fig, path)
 
 
-def low_conf_objectives_table(objectives: dict[str, dict], conf_min: int) -> list[str]:
-    lines = [f"| features | objective | confidence MAE | flagged | deserved | precision | recall (CONF_MIN = {conf_min}) |",
-             "|---|---|---|---|---|---|---|"]
+def low_conf_objectives_table(objectives: dict[str, dict], conf_min: int, samples: int) -> list[str]:
+    """The flag per objective, beside the precision of a flag raised at random (the share of frames that deserve it)."""
+    lines = [f"| features | objective | confidence MAE | flagged | deserved | precision | precision at random | "
+             f"recall (CONF_MIN = {conf_min}) |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, per_objective in objectives.items():
         for objective, f in per_objective.items():
             lines.append(f"| {name} | {objective} | {f['confidence_mae']:.2f} | {f['flagged']} | {f['deserved']} | "
-                         f"{number(f['precision'], 1, ' %')} | {number(f['recall'], 1, ' %')} |")
+                         f"{number(f['precision'], 1, ' %')} | {number(100 * f['deserved'] / samples, 1, ' %')} | "
+                         f"{number(f['recall'], 1, ' %')} |")
     return lines
 
 
@@ -127,7 +130,7 @@ def extra_sections(result: dict) -> list[str]:
         f"above). `low_conf`: the same hardware tree fitted for its flag (`make train CONFIDENCE=low_conf`). A frame deserves "
         f"the flag when 100 minus its chosen algorithm's error is below CONF_MIN = {conf_min}.",
         "",
-        *low_conf_objectives_table(result["low_conf_objectives"], conf_min),
+        *low_conf_objectives_table(result["low_conf_objectives"], conf_min, result["samples"]),
         "",
         "## Per source dataset (held-out families)",
         "",

@@ -110,23 +110,44 @@ def confidence_lines(result: dict) -> list[str]:
 
 
 def bounds_lines(result: dict) -> list[str]:
+    """Per feature set: what a tree that has seen its test frames reaches, beside the held-out tree and the target."""
     b = result["bounds"]
     t6 = result["table6"]
-    return [
-        "| | mean 3-pixel error % |",
-        "|---|---|",
-        f"| perfect predictor | {t6['perfect']['mean']:.2f} |",
-        f"| target (perfect + 25 % of the gap to the better single algorithm) | {b['target_mean']:.2f} |",
-        f"| depth-5 tree trained on the whole table, scored on it (crucial-frame accuracy "
-        f"{percent(b['depth5_trained_on_test_table_crucial_accuracy'])}) | {b['depth5_trained_on_test_table']['mean']:.2f} |",
-        f"| depth-5 tree per scene, trained on that scene, scored on it | {b['depth5_trained_on_each_test_scene']['mean']:.2f} |",
-        f"| PredStereo on held-out families | {t6['predstereo']['mean']:.2f} |",
-        f"| the better single algorithm | {min(t6['cnn']['mean'], t6['sgm']['mean']):.2f} |",
+    names = list(b["feature_sets"])
+    sets = [b["feature_sets"][name] for name in names]
+    held_out = [result["feature_sets"][name]["table6"]["predictor"]["mean"] for name in names]
+
+    def row(label: str, values: list[str]) -> str:
+        return f"| {label} | " + " | ".join(values) + " |"
+
+    share = round(100 * b["target_gap_share"])
+    lines = [
+        row("mean 3-pixel error %", names),
+        "|---|" + "---|" * len(names),
+        row("the better single algorithm", [f"{min(t6['cnn']['mean'], t6['sgm']['mean']):.2f}"] * len(names)),
+        row(f"target (closes {share} % of the gap to the perfect predictor)", [f"{b['target_mean']:.2f}"] * len(names)),
+        row("held-out families (the predictor)", [f"{v:.2f}" for v in held_out]),
+        row("depth-5 tree trained on the whole table, scored on it",
+            [f"{s['depth5_trained_on_test_table']['mean']:.2f}" for s in sets]),
+        row("its crucial-frame accuracy", [percent(s["depth5_trained_on_test_table_crucial_accuracy"]) for s in sets]),
+        row("depth-5 tree per scene, trained on that scene, scored on it",
+            [f"{s['depth5_trained_on_each_test_scene']['mean']:.2f}" for s in sets]),
+        row("perfect predictor", [f"{t6['perfect']['mean']:.2f}"] * len(names)),
         "",
-        f"`low_conf` of a depth-5 confidence tree fitted for its flag on the whole table and scored on it (the most a held-out "
-        f"one on these four features can hope for): precision {percent(b['low_conf_depth5_trained_on_test_table']['precision'])}, "
-        f"recall {percent(b['low_conf_depth5_trained_on_test_table']['recall'])}.",
+        "`low_conf` at CONF_MIN = 50 of a depth-5 confidence tree fitted for its flag on the whole table and scored on it "
+        "(the most a held-out one on the same features can hope for), beside the held-out one of the `low_conf` objective:",
+        "",
+        "| features | in-sample precision | in-sample recall | held-out precision | held-out recall |",
+        "|---|---|---|---|---|",
     ]
+    for name, bound in zip(names, sets, strict=True):
+        low = bound["low_conf_depth5_trained_on_test_table"]
+        held = result["low_conf_objectives"].get(name, {}).get("low_conf")
+        if low is None or held is None:
+            continue
+        lines.append(f"| {name} | {percent(low['precision'])} | {percent(low['recall'])} | "
+                     f"{percent(held['precision'])} | {percent(held['recall'])} |")
+    return lines
 
 
 def confidence_figure(table: Table, path: Path, mae: dict[str, float]) -> None:
