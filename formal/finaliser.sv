@@ -27,7 +27,7 @@ module finaliser_check #(
     input wire [23:0] dark_r
 );
 
-  localparam integer RUN = `FINALISER_RUN;  // accepted start to done (model/predstereo/sim/timing.py FINALISER_RUN)
+  localparam integer RUN = `FINALISER_RUN;  // accepted start to done (model/predstereo/timing.py FINALISER_RUN)
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;

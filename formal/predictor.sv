@@ -25,7 +25,7 @@ module predictor_check #(
     input wire [7:0]   conf_min
 );
 
-  localparam integer LATENCY = (TREE == "WALK") ? 15 : 20;  // start to valid (model/predstereo/sim/timing.py predictor_clocks)
+  localparam integer LATENCY = (TREE == "WALK") ? 15 : 20;  // start to valid (model/predstereo/timing.py predictor_clocks)
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;

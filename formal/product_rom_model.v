@@ -3,7 +3,7 @@
 // same ports and registered read, with a * b computed instead of looked up.
 // The solver cannot follow a 16-bit address through a 65536-entry table;
 // the table itself is checked entry by entry against a * b by the runner
-// (predstereo.formal, check "product_table"), so the two together cover
+// (predstereo.verify.formal, check "product_table"), so the two together cover
 // the LUT squarer with the real table.
 `default_nettype none
 

@@ -11,6 +11,7 @@ and docs/INTERFACE.md (the contract), the same two tables with the same markers 
 
 from __future__ import annotations
 
+import argparse
 import sys
 from pathlib import Path
 
@@ -105,8 +106,11 @@ def stale() -> list[Path]:
 
 
 def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="python -m predstereo.regmap_gen", description=__doc__.split("\n")[0])
+    parser.add_argument("--check", action="store_true", help="exit 1 if a generated block is out of date; write nothing")
+    args = parser.parse_args(argv)
     try:
-        if "--check" in argv:
+        if args.check:
             out_of_date = stale()
             for path in out_of_date:
                 print(f"{path}: the register map block is out of date (python -m predstereo.regmap_gen)", file=sys.stderr)

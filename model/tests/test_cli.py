@@ -10,10 +10,10 @@ import cv2
 import numpy as np
 import pytest
 from cli_run import predstereo
+from predstereo.builds import reader_first_beat, reader_issue_ahead
 from predstereo.features import pair_features
 from predstereo.imageio import load_rgb
 from predstereo.reference import float_features
-from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead
 
 
 def write_rgb(path: Path, rgb: np.ndarray) -> Path:

@@ -13,7 +13,7 @@ import pytest
 from predstereo.errors import InputError
 from predstereo.export import confidence_tree, export_trees, selection_tree
 from predstereo.predictor import needs_texture, predict
-from predstereo.sim.randtree import clustered_features
+from predstereo.tb.randtree import clustered_features
 from predstereo.tree import THRESHOLD_MAX
 from predstereo.treefiles import TreePair, read_tree_files
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor

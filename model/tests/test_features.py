@@ -11,8 +11,8 @@ import pytest
 from predstereo.constants import MAX_FRAME_PIXELS, PAPER_COEFFS, WEIGHT_B, WEIGHT_G, WEIGHT_R
 from predstereo.features import FrameFeatures, pair_features, stream_features
 from predstereo.reference import brightness_of, dark_percent_of, float_features
-from predstereo.sim.stimulus import PROTOCOL_ERRORS, random_image, random_pair, with_protocol_error
 from predstereo.stream import Stream, concat, pack_pair
+from predstereo.tb.stimulus import PROTOCOL_ERRORS, random_image, random_pair, with_protocol_error
 from spec_reference import reference_image_texture, reference_stream, reference_texture
 
 

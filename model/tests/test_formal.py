@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""The formal proofs of formal/ (predstereo.formal): the quick ones here, the rest with -m slow;
+"""The formal proofs of formal/ (predstereo.verify.formal): the quick ones here, the rest with -m slow;
 and mutants: a broken reference and broken RTL lines must make a proof fail."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from predstereo import formal
+from predstereo.verify import formal
 
 MISSING = formal.missing_tools()
 pytestmark = pytest.mark.skipif(MISSING is not None, reason=f"formal tools missing: {MISSING}")

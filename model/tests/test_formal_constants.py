@@ -1,14 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """The end-to-end latency proof's constants (formal/*.sby, the contracts) are the timing
-model's (predstereo.sim.timing), and the bound it proves is within SPEC's."""
+model's (predstereo.timing), and the bound it proves is within SPEC's."""
 
 from __future__ import annotations
 
 import re
 
 import pytest
+from predstereo import timing
 from predstereo.paths import REPO_ROOT
-from predstereo.sim import timing
 
 FORMAL = REPO_ROOT / "formal"
 

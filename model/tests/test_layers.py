@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 """Layers point one way: commands/ is the command line, and nothing below it imports from it
-(the benches and the library use predstereo.sim, predstereo.perf and the model modules)."""
+(the benches and the library use predstereo.tb, predstereo.runners, predstereo.verify, predstereo.perf and the core)."""
 
 from __future__ import annotations
 
@@ -30,4 +30,4 @@ def test_nothing_below_the_cli_imports_commands() -> None:
 def test_the_check_sees_an_import() -> None:
     assert IMPORT.search("from ..commands.sim import simulate\n")
     assert IMPORT.search("from predstereo.commands.sim import top_parameters\n")
-    assert not IMPORT.search("from ..sim.top_build import simulate\n")
+    assert not IMPORT.search("from ..runners.top import simulate\n")

@@ -9,8 +9,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from predstereo.builds import reader_first_beat, reader_issue_ahead
 from predstereo.errors import InputError
-from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead
 from predstereo.toolcheck import missing_area_tools, missing_icarus, missing_synth
 
 if missing_synth() is not None:
@@ -108,7 +108,7 @@ def test_sdf_timing_by_hand(tmp_path: Path) -> None:
 
 
 def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
-    from predstereo.perf.bench import frame_clocks
+    from predstereo.perf.clocks_per_frame import frame_clocks
 
     row = frame_clocks(64, 48, "verilator")
     assert row["beats"] == -(-64 * 48 // 21) == row["stream_clocks"], "one beat per clock"
@@ -118,7 +118,7 @@ def test_bench_clocks_match_the_bound(tmp_path: Path) -> None:
 def test_bench_clocks_through_the_sram_front_end() -> None:
     """make bench's SRAM rows: the frame's clocks from the reader's start are the stream's from the first
     beat plus the reader's start to first beat (the goal is at most READ_LATENCY + 2)."""
-    from predstereo.perf.bench import frame_clocks
+    from predstereo.perf.clocks_per_frame import frame_clocks
 
     stream = frame_clocks(64, 48, "verilator")
     latency = 2  # the build test_cli's SRAM run makes too

@@ -10,18 +10,32 @@ import sys
 from pathlib import Path
 
 import pytest
+from predstereo.errors import InputError
 from predstereo.paths import REPO_ROOT, RTL_DIR
-from predstereo.sim import coverage, mutation
-from predstereo.sim.runner import COVERAGE_ENV
+from predstereo.runners.cocotb_runner import COVERAGE_ENV
 from predstereo.toolcheck import missing_coverage_tools
+from predstereo.verify import coverage, mutation
 
 
-@pytest.mark.parametrize("mutant", mutation.MUTANTS, ids=[m.name for m in mutation.MUTANTS])
+@pytest.mark.parametrize("mutant", mutation.mutants(), ids=[m.name for m in mutation.mutants()])
 def test_mutant_applies_once(mutant: mutation.Mutant, tmp_path: Path):
     """A mutant whose text is gone (the RTL moved on) would count as a kill of nothing."""
     assert mutant.file in mutation.CHECKS, f"no benches listed for {mutant.file}"
     rtl = mutation.apply(mutant, tmp_path)
     assert (rtl / mutant.file).read_text() != (RTL_DIR / mutant.file).read_text()
+
+
+@pytest.mark.parametrize(("text", "says"), [
+    ("[[mutant]]\nname = 'x'\n", "not a mutant table"),
+    ("[[mutant\n", "not a mutant table"),
+    ("[[mutant]]\nname='a'\nfile='predstereo_top.v'\nold='x'\nnew='y'\nfault='z'\n" * 2, "used twice"),
+    ("[[mutant]]\nname='a'\nfile='nowhere.v'\nold='x'\nnew='y'\nfault='z'\n", "no benches or proofs listed"),
+])
+def test_a_bad_mutant_table_is_one_line(tmp_path: Path, text: str, says: str):
+    table = tmp_path / "mutants.toml"
+    table.write_text(text)
+    with pytest.raises(InputError, match=says):
+        mutation.mutants(table)
 
 
 def test_every_checked_file_is_rtl():
@@ -31,7 +45,7 @@ def test_every_checked_file_is_rtl():
 def test_a_mutant_is_killed(monkeypatch: pytest.MonkeyPatch, tmp_path: Path):
     """The whole harness on one cheap mutant: the dark test without its slot mask fails the dark_detect bench."""
     monkeypatch.setattr(mutation, "WORK_DIR", tmp_path)
-    mutant = next(m for m in mutation.MUTANTS if m.name == "dark_ignores_mask")
+    mutant = next(m for m in mutation.mutants() if m.name == "dark_ignores_mask")
     verdict = mutation.judge(mutant)
     assert verdict.killed and "dark_detect" in verdict.killed_by, (tmp_path / mutant.name / "log.txt").read_text()[-2000:]
 
@@ -71,7 +85,7 @@ def test_coverage_of_one_bench(tmp_path: Path):
 
 def test_every_listed_bench_and_proof_exists():
     """A bench id or proof name that no longer exists would let every mutant of its file pass unchecked."""
-    from predstereo import formal
+    from predstereo.verify import formal
 
     benches = sorted({b for listed, _ in mutation.CHECKS.values() for b in listed})
     done = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:cacheprovider", *benches],

@@ -7,17 +7,10 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge, Timer
-from predstereo.sim.bench import bench_params, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import run
-
-
-def pack(values: np.ndarray, width: int) -> int:
-    word = 0
-    for i, v in enumerate(values.tolist()):
-        word |= int(v) << (i * width)
-    return word
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import bench_params, pack, start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 
 def tree_vectors(rng: np.random.Generator, n: int, width: int) -> list[np.ndarray]:

@@ -8,13 +8,10 @@ import numpy as np
 import pytest
 from cocotb.triggers import Timer
 from predstereo.constants import DARK_LEVEL, PIXELS_PER_LINE
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import run
-
-
-def pack_nibbles(values: np.ndarray) -> int:
-    return sum(int(v) << (4 * i) for i, v in enumerate(values.tolist()))
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import pack
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 
 @cocotb.test(timeout_time=50, timeout_unit="ms")
@@ -37,14 +34,10 @@ async def every_upper_nibble_combination(dut: object) -> None:
 
 
 def drive(dut: object, red: np.ndarray, green: np.ndarray, blue: np.ndarray, valid: np.ndarray) -> None:
-    dut.red_upper.value = pack_nibbles(red)
-    dut.green_upper.value = pack_nibbles(green)
-    dut.blue_upper.value = pack_nibbles(blue)
-    dut.slot_valid.value = pack_bits(valid)
-
-
-def pack_bits(values: np.ndarray) -> int:
-    return sum(int(v) << i for i, v in enumerate(values.tolist()))
+    dut.red_upper.value = pack(red, 4)
+    dut.green_upper.value = pack(green, 4)
+    dut.blue_upper.value = pack(blue, 4)
+    dut.slot_valid.value = pack(valid, 1)
 
 
 @cocotb.test(timeout_time=50, timeout_unit="ms")
@@ -62,9 +55,9 @@ async def dark_pixels_under_random_masks(dut: object) -> None:
         drive(dut, nibbles[0], nibbles[1], nibbles[2], valid)
         await Timer(1, "ns")
         dark_in_invalid += int((dark & ~valid).sum())
-        expected = pack_bits(dark & valid)
+        expected = pack(dark & valid, 1)
         got = int(dut.dark.value)
-        assert got == expected, f"dark {pack_bits(dark):021b} valid {pack_bits(valid):021b}: {got:021b} != {expected:021b}"
+        assert got == expected, f"dark {pack(dark, 1):021b} valid {pack(valid, 1):021b}: {got:021b} != {expected:021b}"
     assert dark_in_invalid > lines, "the stimulus must put dark pixels in invalid slots"
 
 

@@ -6,19 +6,19 @@ from __future__ import annotations
 import cocotb
 import numpy as np
 import pytest
-from predstereo.sim.axis import random_idle
-from predstereo.sim.bench import bench_params
-from predstereo.sim.datapath import DatapathTB
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import (
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.stream import Stream, concat, pack_pair
+from predstereo.tb.axis import random_idle
+from predstereo.tb.common import bench_params
+from predstereo.tb.datapath import DatapathTB
+from predstereo.tb.stimulus import (
     PROTOCOL_ERRORS,
     bench_rng,
     random_pair,
     random_size,
     with_protocol_error,
 )
-from predstereo.stream import Stream, concat, pack_pair
-from tb_support import ICARUS_SLOW, bench_parameters, run
+from predstereo.tb.support import ICARUS_SLOW, bench_parameters, run
 
 FULL_SIZE = (375, 1242)
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 import cocotb
 import numpy as np
 import pytest
-from predstereo.sim.bench import bench_params, clock_checking_done, cycle, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import run
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import bench_params, clock_checking_done, cycle, start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 
 def operand_pairs(rng: np.random.Generator, divisor_width: int, quotient_width: int) -> list[tuple[int, int]]:

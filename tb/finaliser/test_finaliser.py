@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.features import features_from_sums
-from predstereo.sim.bench import start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import bench_parameters, run
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import bench_parameters, run
 
 PIXEL_WIDTH = 24
 TOP_N = (1 << PIXEL_WIDTH) - 1

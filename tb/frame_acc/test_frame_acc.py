@@ -17,10 +17,10 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.sim.bench import bench_params, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import run
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import bench_params, start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 CHANNELS = ("l_red", "l_green", "l_blue", "r_red", "r_green", "r_blue")
 

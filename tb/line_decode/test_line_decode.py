@@ -12,10 +12,10 @@ import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.constants import BEAT_BYTES, LINE_BYTES, PIXELS_PER_LINE, STATUS_BYTE
 from predstereo.features import line_checks
-from predstereo.sim.bench import start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
+from predstereo.runners.cocotb_runner import SIMULATORS
 from predstereo.stream import Stream
-from tb_support import run
+from predstereo.tb.common import start_clock_and_reset
+from predstereo.tb.support import run
 
 MASK_COPIES = 3
 

@@ -2,7 +2,7 @@
 """predstereo_predictor, both tree forms: the two passes on random banks against the golden
 model's predict() (label, confidence, low_conf), with CONF_MIN on both sides of the confidence.
 
-`valid` must come exactly the predictor's latency after `start` (predstereo.sim.timing, from
+`valid` must come exactly the predictor's latency after `start` (predstereo.timing, from
 the RTL's constants), with `busy` high until then.
 """
 
@@ -12,12 +12,12 @@ import cocotb
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.predictor import predict
-from predstereo.sim.bench import bench_params, start_clock_and_reset
-from predstereo.sim.randtree import arbitrary_tree, fitted_pair
-from predstereo.sim.stimulus import bench_rng
-from predstereo.sim.timing import predictor_clocks
+from predstereo.tb.common import bench_params, pack, start_clock_and_reset
+from predstereo.tb.randtree import arbitrary_tree, fitted_pair
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
+from predstereo.timing import predictor_clocks
 from predstereo.treefiles import TreePair, node_words
-from tb_support import pack, run
 
 
 def load(dut: object, pair: TreePair, conf_min: int) -> None:

@@ -8,14 +8,15 @@ import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo import regmap
+from predstereo.constants import FEATURE_WIDTH
 from predstereo.paths import INIT_DIR
-from predstereo.sim.apb import ApbMaster
-from predstereo.sim.bench import start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from predstereo.sim.top import tree_writes
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.apb import ApbMaster
+from predstereo.tb.common import pack, start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
+from predstereo.tb.top import tree_writes
 from predstereo.treefiles import read_tree_files
-from tb_support import run
 
 RESULT_INPUTS = ("result_valid", "result_label", "result_conf", "result_low_conf", "result_proto_error",
                  "result_overflow", "result_pixels", "result_features", "busy")
@@ -46,7 +47,7 @@ async def pulse_result(dut: object, proto: bool = False, overflow: bool = False,
     dut.result_proto_error.value = int(proto)
     dut.result_overflow.value = int(overflow)
     dut.result_pixels.value = pixels
-    dut.result_features.value = sum(v << (20 * i) for i, v in enumerate(features))
+    dut.result_features.value = pack(features, FEATURE_WIDTH)
     await FallingEdge(dut.clk)
     dut.result_valid.value = 0
 

@@ -12,10 +12,10 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.sim.bench import bench_params, cycle, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
+from predstereo.runners.cocotb_runner import SIMULATORS
 from predstereo.squarer import lut_square
-from tb_support import run, with_product_table
+from predstereo.tb.common import bench_params, cycle, start_clock_and_reset
+from predstereo.tb.support import run, with_product_table
 
 LATENCY = 19
 SPACING = LATENCY + 1  # a new start must wait for the last square

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""predstereo_sram_reader against a dual-port SRAM model (predstereo.sim.sram) of both read
+"""predstereo_sram_reader against a dual-port SRAM model (predstereo.tb.sram) of both read
 latencies: every frame length from 0 to 300 lines, bases anywhere (a third of the frames
 cross the address wrap), sink back-pressure from none to heavy, extra starts while busy
 (including in the clock of the last beat), frames back to back, and a reset mid-frame.
@@ -19,12 +19,12 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge, Timer
-from predstereo.sim.bench import bench_params, cycle, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.sram import LINE_BITS, SramModel, frame_lines
-from predstereo.sim.stimulus import bench_rng
-from predstereo.sim.top_build import reader_first_beat
-from tb_support import run
+from predstereo.builds import reader_first_beat
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import bench_params, cycle, start_clock_and_reset
+from predstereo.tb.sram import LINE_BITS, SramModel, frame_lines
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 MAX_LINES = 300
 # Simulated time per test: about 10x what each needs, so a reader that never finishes fails, not hangs.

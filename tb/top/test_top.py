@@ -11,19 +11,19 @@ import pytest
 import pyuvm
 from cocotb.triggers import FallingEdge
 from predstereo import regmap
+from predstereo.builds import reader_first_beat, reader_issue_ahead, sram_top_parameters, top_parameters
 from predstereo.export import confidence_tree, selection_tree
 from predstereo.features import stream_features
-from predstereo.sim.bench import append_summary, bench_params, cycle
-from predstereo.sim.gls import run_gate_level
-from predstereo.sim.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
-from predstereo.sim.top import tree_writes
-from predstereo.sim.top_build import reader_first_beat, reader_issue_ahead, sram_top_parameters, top_parameters
+from predstereo.runners.gls import run_gate_level
 from predstereo.stream import Stream, pack_pair
+from predstereo.tb.common import append_summary, bench_params, cycle
+from predstereo.tb.stimulus import PROTOCOL_ERRORS, bench_rng, random_image, with_protocol_error
+from predstereo.tb.support import ICARUS_SLOW, run
+from predstereo.tb.top import tree_writes
 from predstereo.toolcheck import missing_synth
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
-from tb_support import ICARUS_SLOW, run
 from top_env import FrameItem, RegItem, TopEnv, bench_timing, sram_front, stream_tready
 
 KINDS = ("random", "mixed", "dark", "black", "white")
@@ -250,7 +250,7 @@ class ThroughputTest(TopTest):
 class PassTimingTest(TopTest):
     """One tree word changes at each clock of a window around a pass's sampling edge, frame
     after frame: every result must match the scoreboard, which reads each root as the build's
-    timing says (predstereo.sim.timing), and the window must see both trees (so a lag or the
+    timing says (predstereo.timing), and the window must see both trees (so a lag or the
     latency off by one clock cannot pass)."""
 
     SWEEP = range(-3, 3)

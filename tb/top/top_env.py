@@ -12,7 +12,7 @@ reached, labels, error kinds and frame sizes.
 
 With the bench parameter FRONT = "SRAM" the same environment runs on
 predstereo_sram_top: the frame driver writes each frame into a dual-port SRAM
-model and starts the reader (predstereo.sim.sram_front), and the handshakes it
+model and starts the reader (predstereo.tb.sram_front), and the handshakes it
 records are those between the reader and predstereo_top.
 """
 
@@ -30,15 +30,15 @@ from predstereo.features import stream_features
 from predstereo.paths import INIT_DIR
 from predstereo.predictor import predict
 from predstereo.regmodel import RegisterModel
-from predstereo.sim.apb import ApbMaster
-from predstereo.sim.axis import StreamSource, never_idle, random_idle
-from predstereo.sim.bench import bench_params, start_clock_and_reset
-from predstereo.sim.datapath import LATENCY_LIMIT
-from predstereo.sim.sram_front import SramFront
-from predstereo.sim.stimulus import PROTOCOL_ERRORS
-from predstereo.sim.timing import TopTiming, top_timing
-from predstereo.sim.top import Result, ResultMonitor
 from predstereo.stream import Stream
+from predstereo.tb.apb import ApbMaster
+from predstereo.tb.axis import StreamSource, never_idle, random_idle
+from predstereo.tb.common import bench_params, start_clock_and_reset
+from predstereo.tb.datapath import LATENCY_LIMIT
+from predstereo.tb.sram_front import SramFront
+from predstereo.tb.stimulus import PROTOCOL_ERRORS
+from predstereo.tb.top import Result, ResultMonitor
+from predstereo.timing import TopTiming, top_timing
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import TreePair, read_tree_files
 from pyuvm import (
@@ -55,7 +55,7 @@ from pyuvm import (
 
 
 def bench_timing() -> TopTiming:
-    """When this build's passes read the registers (predstereo.sim.timing), from its parameters."""
+    """When this build's passes read the registers (predstereo.timing), from its parameters."""
     params = bench_params()
     profile = str(params.get("PROFILE", "SPEED"))
     tree_pipe = params.get("TREE_PIPE")

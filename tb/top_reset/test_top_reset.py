@@ -23,16 +23,16 @@ import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo import regmap
+from predstereo.builds import sram_top_parameters, top_parameters
 from predstereo.features import stream_features
-from predstereo.sim.bench import bench_params, cycle
-from predstereo.sim.sram_front import SramFront
-from predstereo.sim.timing import latency_bound, top_timing
-from predstereo.sim.top import TopTB
-from predstereo.sim.top_build import sram_top_parameters, top_parameters
 from predstereo.stream import Stream, pack_pair
+from predstereo.tb.common import bench_params, cycle
+from predstereo.tb.sram_front import SramFront
+from predstereo.tb.support import run
+from predstereo.tb.top import TopTB
+from predstereo.timing import latency_bound, top_timing
 from predstereo.tree import LEAF_SLOTS, NODE_SLOTS, CompleteTree
 from predstereo.treefiles import TreePair
-from tb_support import run
 
 LINES_A, LINES_B, WIDTH = 50, 10, 21
 DARK_FULL = 1 << 19

@@ -12,12 +12,12 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.sim.bench import start_clock_and_reset
-from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
-from predstereo.sim.stimulus import bench_rng
+from predstereo.tb.common import pack, start_clock_and_reset
+from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, fitted_pair
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import ICARUS_SLOW, run
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-from tb_support import ICARUS_SLOW, pack, run
 
 TREES_PER_KIND = 12
 # Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their

@@ -12,14 +12,14 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.sim.bench import start_clock_and_reset
-from predstereo.sim.randtree import arbitrary_tree, boundary_vectors, fitted_pair
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from predstereo.sim.timing import WALK_PASS_CLOCKS
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import pack, start_clock_and_reset
+from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, fitted_pair
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
+from predstereo.timing import WALK_PASS_CLOCKS
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
-from tb_support import pack, run
 
 TREES_PER_KIND = 10
 

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 from predstereo.constants import BRIGHTNESS_SHIFT, WEIGHT_B, WEIGHT_G, WEIGHT_R
 from predstereo.features import brightness_from_means
-from predstereo.sim.bench import clock_checking_done, cycle, start_clock_and_reset
-from predstereo.sim.runner import SIMULATORS
-from predstereo.sim.stimulus import bench_rng
-from tb_support import run
+from predstereo.runners.cocotb_runner import SIMULATORS
+from predstereo.tb.common import clock_checking_done, cycle, start_clock_and_reset
+from predstereo.tb.stimulus import bench_rng
+from predstereo.tb.support import run
 
 WEIGHTS = (WEIGHT_R, WEIGHT_G, WEIGHT_B, 0)  # by channel; channel 3 adds nothing
 DONE_DELAY = 10  # load in clock t, `done` and the sum in clock t + 10

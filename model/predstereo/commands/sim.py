@@ -8,10 +8,9 @@ import json
 import sys
 
 from .. import regmap
+from ..builds import FRONTS, PROFILES, SIMULATORS, SRAM_READ_LATENCY
 from ..features import stream_features
 from ..predictor import DEFAULT_CONF_MIN, predict
-from ..sim.runner import SIMULATORS, check_simulator
-from ..sim.top_build import FRONTS, PROFILES, SRAM_READ_LATENCY, simulate
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
 from .tree_args import add_tree_option, read_tree
@@ -38,6 +37,10 @@ def register(commands: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # cocotb and the simulators load only when a simulation runs: the rest of the command line works without them.
+    from ..runners.cocotb_runner import check_simulator
+    from ..runners.top import simulate
+
     check_simulator(args.sim)
     left, right, label_text = read_pair(args)
     pair, names = read_tree(args)

@@ -9,6 +9,7 @@ cell counts and `stat -tech cmos` transistor estimates; mapping to the OSU
 
 from __future__ import annotations
 
+import argparse
 import json
 import shutil
 import sys
@@ -101,19 +102,29 @@ def run(out: Path, include_table: bool = True, modules: dict | None = None, work
     return results
 
 
-def main(argv: list[str]) -> None:
+def main(argv: list[str]) -> int:
     """make area [AREA_ONLY="row;row"]: every row, or only the named ones (merged into the report)."""
-    only = [a.split("=", 1)[1] for a in argv if a.startswith("--only=")]
-    if only:
-        names = [n for n in only[0].split(";") if n]
-        known = {**MODULES, **SLOW_MODULES}
-        unknown = [n for n in names if n not in known]
-        if unknown:
-            raise SystemExit(f"error: unknown area rows {unknown}; known: {list(known)}")
-        run(REPO_ROOT / "reports", modules={n: known[n] for n in names})
-    else:
-        run(REPO_ROOT / "reports", include_table="--no-table" not in argv)
+    known = {**MODULES, **SLOW_MODULES}
+    parser = argparse.ArgumentParser(prog="python -m predstereo.perf.area", description=__doc__.split("\n\n")[0],
+                                     epilog=f"rows: {'; '.join(known)}")
+    parser.add_argument("--only", metavar="ROW;ROW", help="synthesise only these rows (';'-separated), merged into the report")
+    parser.add_argument("--no-table", action="store_true", help="leave out the slow rows (the product-table squarer)")
+    args = parser.parse_args(argv)
+    names = [n for n in (args.only or "").split(";") if n]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        print(f"error: unknown area rows {unknown}; known: {list(known)}", file=sys.stderr)
+        return 2
+    try:
+        if names:
+            run(REPO_ROOT / "reports", modules={n: known[n] for n in names})
+        else:
+            run(REPO_ROOT / "reports", include_table=not args.no_table)
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))

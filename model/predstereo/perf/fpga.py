@@ -11,6 +11,7 @@ sdf_timing). Seeds run side by side, one nextpnr per core.
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import statistics
@@ -139,19 +140,28 @@ def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "pred
     return result
 
 
-def main(argv: list[str]) -> None:
+def main(argv: list[str]) -> int:
     """make fpga [FPGA_ONLY="build;build"]: every build, or only the named ones (merged into the report)."""
-    only = [a.split("=", 1)[1] for a in argv if a.startswith("--only=")]
-    if not only:
-        run(REPO_ROOT / "reports")
-        return
-    names = [n for n in only[0].split(";") if n]
+    parser = argparse.ArgumentParser(prog="python -m predstereo.perf.fpga", description=__doc__.split("\n\n")[0],
+                                     epilog=f"builds: {'; '.join(BUILDS)}")
+    parser.add_argument("--only", metavar="BUILD;BUILD", help="run only these builds (';'-separated), merged into the report")
+    args = parser.parse_args(argv)
+    names = [n for n in (args.only or "").split(";") if n]
     unknown = [n for n in names if n not in BUILDS]
     if unknown:
-        raise SystemExit(f"error: unknown builds {unknown}; known: {list(BUILDS)}")
-    run(REPO_ROOT / "reports", builds={n: BUILDS[n] for n in names},
-        grades={k: v for k, v in GRADES.items() if v[0] in names})
+        print(f"error: unknown builds {unknown}; known: {list(BUILDS)}", file=sys.stderr)
+        return 2
+    try:
+        if not names:
+            run(REPO_ROOT / "reports")
+        else:
+            run(REPO_ROOT / "reports", builds={n: BUILDS[n] for n in names},
+                grades={k: v for k, v in GRADES.items() if v[0] in names})
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,77 @@
+# SPDX-License-Identifier: Apache-2.0
+"""Pieces every cocotb bench of the project uses: clock, reset, cycle count, parameters.
+
+Benches drive inputs and sample outputs on the falling clock edge, half a
+period away from the rising edge that registers them. That is race-free on
+every simulator, whether or not it has evaluated the rising edge when
+cocotb wakes up (Verilator has, Icarus has not).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from cocotb.clock import Clock
+from cocotb.handle import SimHandleBase
+from cocotb.simtime import get_sim_time
+from cocotb.triggers import FallingEdge
+
+from ..runners.cocotb_runner import CLOCK_PERIOD_NS
+
+PARAMS_ENV = "PREDSTEREO_PARAMS"
+# Set to a file, a bench appends one JSON line per test to it (frames, clocks, coverage bins).
+SUMMARY_ENV = "PREDSTEREO_SUMMARY"
+
+
+def append_summary(entry: dict[str, Any]) -> None:
+    path = os.environ.get(SUMMARY_ENV, "")
+    if path:
+        with open(path, "a") as summary:
+            summary.write(json.dumps(entry) + "\n")
+
+
+def bench_params() -> dict[str, Any]:
+    """The module parameters the pytest side passed, as a dict."""
+    return json.loads(os.environ.get(PARAMS_ENV, "{}"))
+
+
+def cycle() -> int:
+    """Clock cycles since time 0 (rising edges seen so far)."""
+    return int(get_sim_time("ns")) // CLOCK_PERIOD_NS
+
+
+async def start_clock_and_reset(dut: SimHandleBase, reset_cycles: int = 3) -> None:
+    Clock(dut.clk, CLOCK_PERIOD_NS, unit="ns").start()
+    if hasattr(dut, "rst"):
+        dut.rst.value = 1
+        for _ in range(reset_cycles):
+            await FallingEdge(dut.clk)
+        dut.rst.value = 0
+    await FallingEdge(dut.clk)
+
+
+async def clock_checking_done(dut: SimHandleBase, until: int, expected: dict[int, int], output: str,
+                              idle: dict[str, int]) -> None:
+    """Clock on to cycle `until`, checking in every clock on the way that `done` is high exactly in the
+    clocks `expected` names and that `output` then holds the value it gives; after each falling edge the
+    inputs in `idle` go back to rest (a start or load counts in its own clock only)."""
+    while True:
+        now = cycle()
+        assert int(dut.done.value) == (now in expected), f"done wrong in clock {now}"
+        if now in expected:
+            got = int(getattr(dut, output).value)
+            assert got == expected[now], f"{output} {got} != {expected[now]} in clock {now}"
+        if now >= until:
+            return
+        await FallingEdge(dut.clk)
+        for name, value in idle.items():
+            getattr(dut, name).value = value
+
+
+def pack(values: Sequence[int] | np.ndarray, width: int) -> int:
+    """Values as one bus word, element i in bits [width*i +: width]: how every vector port of the RTL is laid out."""
+    return sum(int(v) << (width * i) for i, v in enumerate(np.asarray(values).tolist()))
