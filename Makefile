@@ -88,21 +88,26 @@ check-coverage-tools:
 # Line and toggle coverage of the Verilator regression, and the top's functional bins (reports/coverage.md).
 coverage: $(STAMP) check-icarus check-coverage-tools
 	$(VENV_ENV) $(PY) -m predstereo.verify.coverage
+	$(PY) -m predstereo.docs_gen
 
 # Single-point RTL mutants against the benches and the proofs (reports/mutation.md).
 mutation: $(SYNTH_STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.verify.mutation
+	$(PY) -m predstereo.docs_gen
 
 # Needs Debian's opensta and qflow-tech-osu018 (sudo apt-get install -y opensta qflow-tech-osu018).
 area: $(SYNTH_STAMP)
 	@$(SETUP) apt opensta qflow-tech-osu018
 	$(VENV_ENV) $(PY) -m predstereo.perf.area $(if $(AREA_ONLY),"--only=$(AREA_ONLY)")
+	$(PY) -m predstereo.docs_gen
 
 fpga: $(SYNTH_STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.fpga $(if $(FPGA_ONLY),"--only=$(FPGA_ONLY)")
+	$(PY) -m predstereo.docs_gen
 
 bench: $(STAMP)
 	$(VENV_ENV) $(PY) -m predstereo.perf.clocks_per_frame
+	$(PY) -m predstereo.docs_gen
 
 # Replaces the shipped trees in rtl/init (TRAIN_OUT=DIR writes elsewhere). SCENES=free fits
 # them on the scenes with no non-commercial terms alone (README: Licence). FEATURES=texture fits
