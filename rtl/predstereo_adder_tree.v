@@ -16,6 +16,19 @@ module predstereo_adder_tree #(
     output wire [IN_WIDTH+$clog2(N_INPUTS)-1:0]        sum
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (N_INPUTS < 1 || N_INPUTS > (1 << 15)) begin : g_bad_0
+      predstereo_parameter_error_N_INPUTS_must_be_1_to_32768 u_error ();
+    end
+    if (IN_WIDTH < 1) begin : g_bad_1
+      predstereo_parameter_error_IN_WIDTH_must_be_at_least_1 u_error ();
+    end
+    if ((PIPE_MASK >> ($clog2(N_INPUTS) + 1)) != 16'h0000) begin : g_bad_2
+      predstereo_parameter_error_PIPE_MASK_sets_a_level_the_tree_lacks u_error ();
+    end
+  endgenerate
+
   localparam integer LEVELS = $clog2(N_INPUTS);
 
   // With PIPE_MASK = 0 the tree is purely combinational and clk goes unused.

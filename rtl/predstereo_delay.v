@@ -13,6 +13,16 @@ module predstereo_delay #(
     output wire [WIDTH-1:0] out_bits
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (WIDTH < 1) begin : g_bad_0
+      predstereo_parameter_error_WIDTH_must_be_at_least_1 u_error ();
+    end
+    if (DEPTH < 0) begin : g_bad_1
+      predstereo_parameter_error_DEPTH_must_not_be_negative u_error ();
+    end
+  endgenerate
+
   generate
     if (DEPTH == 0) begin : g_wire
       // No stages: clk and rst go unused.

@@ -38,6 +38,16 @@ module predstereo_divider #(
     output wire [QUOTIENT_WIDTH-1:0]               quotient   // valid in the clock done is high
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (DIVISOR_WIDTH < 1) begin : g_bad_0
+      predstereo_parameter_error_DIVISOR_WIDTH_must_be_at_least_1 u_error ();
+    end
+    if (QUOTIENT_WIDTH < 2) begin : g_bad_1
+      predstereo_parameter_error_QUOTIENT_WIDTH_must_be_at_least_2 u_error ();
+    end
+  endgenerate
+
   localparam integer COUNT_WIDTH = $clog2(QUOTIENT_WIDTH);
   localparam integer WIDTH       = DIVISOR_WIDTH + QUOTIENT_WIDTH;  // the dividend's
 

@@ -31,6 +31,19 @@ module predstereo_line_decode #(
     output wire                                   proto_error
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (PIXELS_PER_LINE != 21) begin : g_bad_0
+      predstereo_parameter_error_PIXELS_PER_LINE_must_be_21 u_error ();
+    end
+    if (MASK_COPIES < 1) begin : g_bad_1
+      predstereo_parameter_error_MASK_COPIES_must_be_at_least_1 u_error ();
+    end
+    if (REGISTERED < 0 || REGISTERED > 1) begin : g_bad_2
+      predstereo_parameter_error_REGISTERED_must_be_0_or_1 u_error ();
+    end
+  endgenerate
+
   wire [4:0] count_l = status_l[4:0];
   wire [4:0] count_r = status_r[4:0];
   wire       eof_l   = status_l[7];

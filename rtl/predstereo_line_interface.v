@@ -48,6 +48,19 @@ module predstereo_line_interface #(
     output wire                                   busy
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (PIXELS_PER_LINE != 21) begin : g_bad_0
+      predstereo_parameter_error_PIXELS_PER_LINE_must_be_21 u_error ();
+    end
+    if (MASK_COPIES < 1) begin : g_bad_1
+      predstereo_parameter_error_MASK_COPIES_must_be_at_least_1 u_error ();
+    end
+    if (STAGED < 0 || STAGED > 1) begin : g_bad_2
+      predstereo_parameter_error_STAGED_must_be_0_or_1 u_error ();
+    end
+  endgenerate
+
   localparam integer LINE_BITS = 512;
   localparam integer DATA_BITS = 3 * PIXELS_PER_LINE * 8;
 

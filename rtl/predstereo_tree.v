@@ -30,6 +30,16 @@ module predstereo_tree #(
     output wire [LEAF_WIDTH-1:0]            leaf_value
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (FEATURE_WIDTH < 1 || FEATURE_WIDTH > 29) begin : g_bad_0
+      predstereo_parameter_error_FEATURE_WIDTH_must_be_1_to_29 u_error ();
+    end
+    if (LEAF_WIDTH < 1) begin : g_bad_1
+      predstereo_parameter_error_LEAF_WIDTH_must_be_at_least_1 u_error ();
+    end
+  endgenerate
+
   localparam integer NODE_WIDTH = 3 + FEATURE_WIDTH;
 
   // ------------------------------------------------ stage 1: bank capture

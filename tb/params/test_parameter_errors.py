@@ -24,6 +24,21 @@ BAD = [
     ("predstereo_sram_reader", "FANOUT_COPIES", "0", "FANOUT_COPIES_must_be_1_to_64"),
     ("predstereo_sram_reader", "ISSUE_AHEAD", "2", "ISSUE_AHEAD_must_be_0_or_1"),
     ("predstereo_pick", "WIDTH", "0", "WIDTH_must_be_at_least_1"),
+    ("predstereo_delay", "WIDTH", "0", "WIDTH_must_be_at_least_1"),
+    ("predstereo_delay", "DEPTH", "-1", "DEPTH_must_not_be_negative"),
+    ("predstereo_adder_tree", "N_INPUTS", "0", "N_INPUTS_must_be_1_to_32768"),
+    ("predstereo_adder_tree", "IN_WIDTH", "0", "IN_WIDTH_must_be_at_least_1"),
+    # 21 operands make levels 0..5: bit 6 names a level the tree does not have (a mask meant for a wider tree).
+    ("predstereo_adder_tree", "PIPE_MASK", "16'h0040", "PIPE_MASK_sets_a_level_the_tree_lacks"),
+    ("predstereo_divider", "QUOTIENT_WIDTH", "1", "QUOTIENT_WIDTH_must_be_at_least_2"),
+    ("predstereo_divider", "DIVISOR_WIDTH", "0", "DIVISOR_WIDTH_must_be_at_least_1"),
+    ("predstereo_line_decode", "PIXELS_PER_LINE", "20", "PIXELS_PER_LINE_must_be_21"),
+    ("predstereo_line_decode", "MASK_COPIES", "0", "MASK_COPIES_must_be_at_least_1"),
+    ("predstereo_line_decode", "REGISTERED", "2", "REGISTERED_must_be_0_or_1"),
+    ("predstereo_line_interface", "PIXELS_PER_LINE", "22", "PIXELS_PER_LINE_must_be_21"),
+    ("predstereo_line_interface", "STAGED", "2", "STAGED_must_be_0_or_1"),
+    ("predstereo_tree", "FEATURE_WIDTH", "30", "FEATURE_WIDTH_must_be_1_to_29"),
+    ("predstereo_tree", "LEAF_WIDTH", "0", "LEAF_WIDTH_must_be_at_least_1"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),
@@ -31,8 +46,11 @@ GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"', "TREE": '"PARALLEL"', "SQUARER": '"MUL"'}),
     ("predstereo_sram_top", {"READ_LATENCY": "2", "ADDR_WIDTH": "32"}),
     ("predstereo_sram_reader", {"READ_LATENCY": "2", "ISSUE_AHEAD": "0"}),
+    ("predstereo_adder_tree", {"N_INPUTS": "21", "PIPE_MASK": "16'h003F"}),
+    ("predstereo_delay", {"DEPTH": "0"}),
 ]
-GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass"]
+GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass", "tree-every-level",
+            "delay-wire"]
 
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:
@@ -56,7 +74,7 @@ def yosys(top: str, params: dict[str, str], folder: Path) -> subprocess.Complete
     return subprocess.run([str(exe), "-q", "-s", "check.ys"], cwd=folder, capture_output=True, text=True, env=env)
 
 
-@pytest.mark.parametrize(("top", "name", "value", "rule"), BAD, ids=[b[1] for b in BAD])
+@pytest.mark.parametrize(("top", "name", "value", "rule"), BAD, ids=[f"{b[0].removeprefix('predstereo_')}-{b[1]}" for b in BAD])
 def test_bad_parameter_stops_icarus_and_verilator(tmp_path: Path, top: str, name: str, value: str, rule: str) -> None:
     params = {name: value, **({"PROFILE": '"AREA"'} if name == "TREE_PIPE" else {})}
     for done in (iverilog(top, params, tmp_path / "sim"), verilator(top, params)):
