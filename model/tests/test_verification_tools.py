@@ -38,6 +38,12 @@ def test_a_bad_mutant_table_is_one_line(tmp_path: Path, text: str, says: str):
         mutation.mutants(table)
 
 
+def test_the_proof_stage_loads(tmp_path: Path):
+    """A mutant the benches miss goes to the proofs: that stage's own imports must resolve (no proof listed: no run)."""
+    mutant = mutation.mutants()[0]
+    assert mutation.run_proofs(mutant, tmp_path, (), tmp_path) is None
+
+
 def test_every_checked_file_is_rtl():
     assert set(mutation.CHECKS) <= {p.name for p in RTL_DIR.glob("*.v")}
 

@@ -171,7 +171,7 @@ def run_benches(rtl: Path, benches: Sequence[str], log: Path) -> str | None:
 
 
 def run_proofs(mutant: Mutant, rtl: Path, proofs: Sequence[str], folder: Path) -> str | None:
-    from .. import formal
+    from . import formal
 
     if not proofs or formal.missing_tools() is not None:
         return None
