@@ -24,7 +24,7 @@ module predstereo_delay #(
   endgenerate
 
   generate
-    if (DEPTH == 0) begin : g_wire
+    if (DEPTH <= 0) begin : g_wire  // below 0 only to reach the parameter error, not an indexing one
       // No stages: clk and rst go unused.
       /* verilator lint_off UNUSEDSIGNAL */
       wire unused_clock = clk ^ rst;
