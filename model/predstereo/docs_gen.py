@@ -26,13 +26,14 @@ from typing import Any
 from .errors import InputError
 from .paths import REPO_ROOT
 from .regmap_gen import splice
+from .timing import SPEC_LATENCY, latency_bound
 
 # Everything is read and written under ROOT (the tests point it at a copy).
 ROOT = REPO_ROOT
 PROG = "python -m predstereo.docs_gen"
 # The flow that writes each report, for the message when one is missing.
 WRITERS = {"fpga.json": "make fpga", "area.json": "make area", "bench.json": "make bench",
-           "coverage.json": "make coverage", "mutation.json": "make mutation"}
+           "coverage.json": "make coverage", "mutation.json": "make mutation", "gls.json": "make gls"}
 PAPER_AREA_UM2 = 2859      # the paper's Table 4: the block at TSMC 16 nm
 SKY130_NM = 130            # sky130's drawn feature size, for the ideal (16/L)^2 scaling
 TARGET_NM = 16
@@ -493,14 +494,40 @@ def readme_block(inputs: Inputs) -> str:
         ["clocks per frame", f"{KITTI_FRAME}: {whole(kitti['beats'])} beats, {whole(kitti['clocks'])} clocks first beat "
          f"to result; {largest[0]}: {whole(largest[1]['beats'])} beats, {whole(largest[1]['clocks'])} clocks"
          + (" (every bench frame takes exactly the bound ceil(N/21) + latency)" if exact else "")],
+        ["latency, last beat to `result_valid`", f"{kitti['latency']} clocks in the speed profile, "
+         f"{bench['area_profile_frames'][KITTI_FRAME]['latency']} in the area profile (`make bench`, every frame size)"],
+        ["formal, end to end", f"one result per frame, in order, within {latency_bound('SPEED')} clocks (speed) and "
+         f"{latency_bound('AREA')} (area) of its last beat, from any state (SPEC: {SPEC_LATENCY})"],
+        ["SRAM front end, clocks", sram_extra(bench)],
         ["simulation speed", f"Verilator {whole(bench['sim_speed_clocks_per_s']['verilator'])} clocks/s, Icarus "
          f"{whole(bench['sim_speed_clocks_per_s']['icarus'])} clocks/s (`make bench`)"],
         ["formal", proof_counts(inputs.proofs())],
         ["coverage", f"line {pct(cov['line_pct'])} %, toggle {pct(cov['toggle_pct'])} % of the block and its SRAM front "
          f"end under the fast Verilator regression; {functional_bins(cov)} functional bins hit"],
         ["mutation", f"{mut['killed']} of {mut['total']} single-point RTL mutants killed"],
+        ["gate-level", gate_level(inputs.report("gls.json"))],
     ]
     return "\n".join(table(["measured (reports/)", ""], rows))
+
+
+def sram_extra(bench: Report) -> str:
+    """Start to result against the stream's clocks, per read latency (the same on every frame size, or each shown)."""
+    extra: dict[int, set[int]] = {}
+    for row in bench["sram_front_end_frames"].values():
+        extra.setdefault(row["read_latency"], set()).add(row["extra_over_stream"])
+    return ("start to result = the stream's clocks + " + ", ".join(
+        f"{'/'.join(str(e) for e in sorted(v))} at READ_LATENCY {r}" for r, v in sorted(extra.items()))
+        + " (speed profile, every frame size of `make bench`)")
+
+
+def gate_level(gls: Report) -> str:
+    runs = gls["simulators"]
+    passed = all(r["passed"] for r in runs.values())
+    each = "; ".join(f"{sim} {r['seconds']:,} s" for sim, r in runs.items())
+    first = next(iter(runs.values()))
+    return (f"{whole(gls['netlist']['cells'])} Yosys generic cells, {whole(gls['netlist']['flops'])} flip-flops; the top "
+            f"regression {'passes' if passed else 'FAILS'} on the netlist on {' and '.join(runs)} ({first['frames']} frames, "
+            f"{whole(first['clocks'])} clocks; {each}; worst latency {first['max_latency']} clocks) (`make gls`)")
 
 
 # ------------------------------------------------------------------ blocks

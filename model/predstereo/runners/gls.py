@@ -103,6 +103,15 @@ def run_gate_level(sim: str, testcase: Sequence[str] | None = None, summary: Pat
     return get_results(results)
 
 
+REPORT = REPO_ROOT / "reports" / "gls.json"
+
+
+def write_report(netlist: Netlist, runs: dict[str, dict]) -> None:
+    """reports/gls.json: the netlist's size and each simulator's run of the top regression on it."""
+    data = {"netlist": {"cells": netlist.cells, "flops": netlist.flops}, "simulators": runs}
+    REPORT.write_text(json.dumps(data, indent=2) + "\n")
+
+
 def read_summary(path: Path) -> list[dict]:
     return [json.loads(line) for line in path.read_text().splitlines() if line.strip()] if path.exists() else []
 
@@ -120,6 +129,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"({time.monotonic() - started:.0f} s)"
         )
         rows, failed = [], False
+        runs: dict[str, dict] = {}
         for sim in args.sim or list(SIMULATORS):
             summary = GLS_DIR / f"summary-{sim}.jsonl"
             summary.unlink(missing_ok=True)
@@ -127,6 +137,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             tests, failures = run_gate_level(sim, args.test, summary)
             failed |= failures > 0 or tests == 0  # tests counts skipped ones too (the slow OverflowTest)
             entries = read_summary(summary)
+            runs[sim] = {"tests": len(entries), "failed": failures, "frames": sum(e["frames"] for e in entries),
+                         "clocks": sum(e["clocks"] for e in entries),
+                         "max_latency": max((e["max_latency"] for e in entries), default=None),
+                         "seconds": round(time.monotonic() - started), "passed": failures == 0 and tests > 0}
             rows += [(sim, e["test"], e["frames"], e["clocks"], f"worst latency {e['max_latency']}") for e in entries]
             rows.append(
                 (
@@ -144,6 +158,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     for sim, test, frames, clocks, status in rows:
         print(f"{sim:10} {test:22} {frames:7d} {clocks:9d}  {status}".rstrip())
     print("\ngate-level regression", "FAILED" if failed else "PASSED")
+    if args.sim is None and args.test is None:  # only the whole regression on both simulators is the report
+        write_report(netlist, runs)
+        print(f"wrote {REPORT.relative_to(REPO_ROOT)}")
     return 1 if failed else 0
 
 
