@@ -85,7 +85,7 @@ PROOFS = (
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("sram_reader.latency1", "SRAM reader, read latency 1, issue registered ahead: every line once, in order, right "
           "data and tlast, none lost under any tready; start while busy ignored (k-induction)", True),
-    Proof("sram_reader.latency2", "SRAM reader, read latency 2: the same, with the three-entry skid buffer (k-induction)", True),
+    Proof("sram_reader.latency2", "SRAM reader, read latency 2: the same, with a ring of four entries (k-induction)", True),
     Proof("sram_reader.latency1_direct", "SRAM reader, read latency 1, issue as logic of tready (ISSUE_AHEAD 0, one entry): "
           "the same (k-induction)", True),
     Proof("sram_reader.latency2_direct", "SRAM reader, read latency 2, ISSUE_AHEAD 0 (two entries): the same (k-induction)", True),
