@@ -6,11 +6,14 @@ from __future__ import annotations
 import json
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 from predstereo.builds import reader_first_beat, reader_issue_ahead
 from predstereo.errors import InputError
+from predstereo.paths import REPO_ROOT
+from predstereo.perf.only import only_names
 from predstereo.toolcheck import missing_area_tools, missing_icarus, missing_synth
 
 if missing_synth() is not None:
@@ -125,3 +128,19 @@ def test_bench_clocks_through_the_sram_front_end() -> None:
     row = frame_clocks(64, 48, "verilator", "SPEED", "sram", latency)
     assert row["latency"] == stream["latency"] and row["clocks_from_first_beat"] == stream["clocks"]
     assert row["clocks"] == stream["clocks"] + reader_first_beat(latency, reader_issue_ahead("SPEED")) <= stream["clocks"] + latency + 2
+
+
+@pytest.mark.parametrize(("module", "what"), [("predstereo.perf.fpga", "builds"), ("predstereo.perf.area", "area rows")])
+def test_an_unknown_only_name_is_one_line_before_any_work(module: str, what: str) -> None:
+    done = subprocess.run([sys.executable, "-m", module, "--only=no such job"], capture_output=True, text=True,
+                          cwd=REPO_ROOT, timeout=60)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.startswith(f"error: unknown {what} ['no such job']; known: [")
+    assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_only_names_keeps_the_order_given() -> None:
+    assert only_names("b;a;", ["a", "b"], "jobs") == ["b", "a"]
+    assert only_names(None, ["a"], "jobs") == []
+    with pytest.raises(InputError, match=r"unknown jobs \['c'\]"):
+        only_names("a;c", ["a", "b"], "jobs")

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..paths import REPO_ROOT
+from .only import only_names
 from .sky130_liberty import write_liberty
 from .synth import OSU018_LIB, SYNTH_DIR, prepare, sta_fmax, synthesize
 
@@ -110,12 +111,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--only", metavar="ROW;ROW", help="synthesise only these rows (';'-separated), merged into the report")
     parser.add_argument("--no-table", action="store_true", help="leave out the slow rows (the product-table squarer)")
     args = parser.parse_args(argv)
-    names = [n for n in (args.only or "").split(";") if n]
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        print(f"error: unknown area rows {unknown}; known: {list(known)}", file=sys.stderr)
-        return 2
     try:
+        names = only_names(args.only, known, "area rows")
         if names:
             run(REPO_ROOT / "reports", modules={n: known[n] for n in names})
         else:

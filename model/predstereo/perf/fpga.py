@@ -22,6 +22,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..paths import REPO_ROOT
+from .only import only_names
 from .sdf_timing import analyse
 from .synth import SYNTH_DIR, elaboration, prepare, yosys, yowasp_tool
 
@@ -146,12 +147,8 @@ def main(argv: list[str]) -> int:
                                      epilog=f"builds: {'; '.join(BUILDS)}")
     parser.add_argument("--only", metavar="BUILD;BUILD", help="run only these builds (';'-separated), merged into the report")
     args = parser.parse_args(argv)
-    names = [n for n in (args.only or "").split(";") if n]
-    unknown = [n for n in names if n not in BUILDS]
-    if unknown:
-        print(f"error: unknown builds {unknown}; known: {list(BUILDS)}", file=sys.stderr)
-        return 2
     try:
+        names = only_names(args.only, BUILDS, "builds")
         if not names:
             run(REPO_ROOT / "reports")
         else:

@@ -137,20 +137,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             tests, failures = run_gate_level(sim, args.test, summary)
             failed |= failures > 0 or tests == 0  # tests counts skipped ones too (the slow OverflowTest)
             entries = read_summary(summary)
-            runs[sim] = {"tests": len(entries), "failed": failures, "frames": sum(e["frames"] for e in entries),
-                         "clocks": sum(e["clocks"] for e in entries),
-                         "max_latency": max((e["max_latency"] for e in entries), default=None),
-                         "seconds": round(time.monotonic() - started), "passed": failures == 0 and tests > 0}
+            run = runs[sim] = {
+                "tests": len(entries), "failed": failures, "frames": sum(e["frames"] for e in entries),
+                "clocks": sum(e["clocks"] for e in entries), "max_latency": max((e["max_latency"] for e in entries), default=None),
+                "seconds": round(time.monotonic() - started), "passed": failures == 0 and tests > 0}
             rows += [(sim, e["test"], e["frames"], e["clocks"], f"worst latency {e['max_latency']}") for e in entries]
-            rows.append(
-                (
-                    sim,
-                    f"all {len(entries)} run",
-                    sum(e["frames"] for e in entries),
-                    sum(e["clocks"] for e in entries),
-                    f"{'PASS' if failures == 0 and tests else 'FAIL'}: {failures} failed, {time.monotonic() - started:.0f} s",
-                )
-            )
+            rows.append((sim, f"all {len(entries)} run", run["frames"], run["clocks"],
+                         f"{'PASS' if run['passed'] else 'FAIL'}: {failures} failed, {run['seconds']} s"))
     except InputError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

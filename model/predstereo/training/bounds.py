@@ -51,8 +51,8 @@ def low_conf_in_sample(table: Table, label: np.ndarray, features: Sequence[str] 
     rows = np.arange(len(table.names))
     deserved = targets(table)[rows, label] < conf_min
     best: tuple[float, dict[str, float | None]] = (-1.0, {"precision": None, "recall": None})
+    inputs = confidence_inputs(table, features)
     for params in grid(space):
-        inputs = confidence_inputs(table, features)
         predicted = np.column_stack([fit_confidence(table, params, features).predict(x) for x in inputs])
         flagged = np.floor(predicted[rows, label] + 0.5) < conf_min
         hits = int((flagged & deserved).sum())
