@@ -99,3 +99,15 @@ def test_every_listed_bench_and_proof_exists():
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
     names = {p.name for p in formal.PROOFS}
     assert {p for _, proofs in mutation.CHECKS.values() for p in proofs} <= names
+
+
+def test_a_named_test_selects_that_test_alone():
+    """cocotb's testcase would take SramControlTest for ControlTest; the runner's filter takes exact names."""
+    import re
+
+    from predstereo.runners.cocotb_runner import exact_tests
+
+    pattern = re.compile(exact_tests(["ControlTest", "overflow"]))
+    assert pattern.search("test_top.ControlTest") and pattern.search("test_datapath.overflow")
+    assert not pattern.search("test_top.SramControlTest") and not pattern.search("test_datapath.area_overflow")
+    assert exact_tests(None) is None and exact_tests([]) is None

@@ -11,6 +11,7 @@ import fcntl
 import hashlib
 import json
 import os
+import re
 import shutil
 import sys
 import time
@@ -121,6 +122,12 @@ def locked(folder: Path) -> Iterator[None]:
             fcntl.flock(lock, fcntl.LOCK_UN)
 
 
+def exact_tests(names: Sequence[str] | None) -> str | None:
+    """A cocotb test filter for exactly these test names. cocotb's own `testcase` matches any test whose name
+    ends in one of them, so "ControlTest" would also run SramControlTest, skipped or not."""
+    return None if not names else r"\.(" + "|".join(re.escape(name) for name in names) + r")$"
+
+
 def run_bench(
     toplevel: str,
     test_module: str,
@@ -182,7 +189,7 @@ def run_bench(
             build_dir=build_dir,
             parameters={k: verilog_value(v) for k, v in parameters.items()},
             extra_env=dict(extra_env or {}),
-            testcase=testcase,
+            test_filter=exact_tests(testcase),
             plusargs=plusargs,
             waves=waves,
             timescale=TIMESCALE,
