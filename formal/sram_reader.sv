@@ -82,42 +82,28 @@ module sram_reader_check #(
       .m_axis_tlast (tlast)
   );
 
-  // Probes of the reader's state (formal/sram_reader.sby connects them after flattening).
-  localparam integer RING       = (ISSUE_AHEAD != 0) ? 1 : 0;
-  localparam integer DEPTH      = (RING != 0) ? READ_LATENCY + 2 : READ_LATENCY;  // the reader's skid entries
-  localparam integer HEAD_BITS  = (DEPTH > 2) ? 2 : 1;
-  localparam integer STEER_BITS = DEPTH + 1 + HEAD_BITS;
-  wire [2:0]    probe_outstanding;  // dut.outstanding_q
-  wire [2:0]    probe_held;         // dut.held_q
+  // Probes of the reader's state (formal/sram_reader.sby connects them after flattening); the
+  // FIFO's own invariants are asserted inside it (rtl/predstereo_line_fifo.v under FORMAL).
+  localparam integer RING  = (ISSUE_AHEAD != 0) ? 1 : 0;
+  localparam integer DEPTH = (RING != 0) ? READ_LATENCY + 2 : READ_LATENCY;  // the FIFO's entries
+  wire [2:0]    probe_outstanding;  // dut.credits_q
+  wire [2:0]    probe_held;         // dut.u_fifo.formal_held
+  wire [1:0]    probe_head;         // dut.u_fifo.formal_head
+  wire [4*1025-1:0] probe_entries;  // dut.u_fifo.formal_entries: entry e in [1025*e +: 1025] (the ring: side bits zero)
+  wire [4*17-1:0]   probe_sides;    // dut.u_fifo.formal_sides: the ring's side queue, place p in [17*p +: 17]
   wire [AW-1:0] probe_to_issue;     // dut.to_issue_q
-  wire [HEAD_BITS-1:0] probe_head_raw;  // dut.head_q
-  wire [1024:0] probe_skid0;        // dut.skid_0
-  wire [1024:0] probe_skid1;        // dut.skid_1
-  wire [1024:0] probe_skid2;        // dut.skid_2 (the ring)
-  wire [1024:0] probe_skid3;        // dut.skid_3 (the ring, READ_LATENCY 2)
   wire          probe_more;         // dut.more_q
   wire          probe_one;          // dut.one_q
   wire          probe_issue;        // dut.issue (issue_q at ISSUE_AHEAD 1)
-  wire          probe_valid;        // dut.valid_q
   wire          probe_taken;        // dut.taken_q
   wire          probe_busy_q;       // dut.busy_q
   wire          probe_lines_any;    // dut.lines_any_q
   wire          probe_lines_one;    // dut.lines_one_q
-  wire [READ_LATENCY-1:0] probe_landing_raw;  // dut.landing_q
-  wire [READ_LATENCY-1:0] probe_last_raw;     // dut.last_q
-  // The ring (ISSUE_AHEAD 1) only:
-  wire [HEAD_BITS-1:0] probe_tail_raw;  // dut.g_ring.tail_q
-  wire [2*DEPTH-1:0]   probe_hot;       // dut.g_ring.hot (FANOUT_COPIES 1): write enables, head, one-hot
-  wire [DEPTH-1:0]     probe_tail_ahead;  // dut.g_ring.tail_ahead_hot_q: one-hot, tail + landing
-  wire [DEPTH-1:0]     probe_filled;      // dut.g_ring.filled_q: place e holds a line
-  wire [4*17-1:0]      probe_side_queue;  // dut.g_ring.side_queue: the side band's places (status bytes, tlast), first lowest
-  // The bypass (ISSUE_AHEAD 0) only:
-  wire [STEER_BITS-1:0] probe_steer;   // dut.g_bypass.steer (FANOUT_COPIES 1): takes, from_buffer, head
-  wire [HEAD_BITS:0]    probe_side;    // dut.g_bypass.side_steer_q: from_buffer, head
-  wire [1:0]    probe_landing = {{(2-READ_LATENCY){1'b0}}, probe_landing_raw};
-  wire [1:0]    probe_last    = {{(2-READ_LATENCY){1'b0}}, probe_last_raw};
-  wire [1:0]    probe_head    = {{(2-HEAD_BITS){1'b0}}, probe_head_raw};
-  wire [1:0]    probe_tail    = {{(2-HEAD_BITS){1'b0}}, probe_tail_raw};
+  wire [1:0]    probe_next;         // dut.landing_next: {a read lands in the next clock, it is the last}
+  wire [1:0]    probe_now;          // dut.landing: {a read lands now, it is the last}
+  // [1]: lands now, [0]: lands in the next clock (READ_LATENCY 2: already issued)
+  wire [1:0]    probe_landing = {probe_now[1], READ_LATENCY == 2 && probe_next[1]};
+  wire [1:0]    probe_last    = {probe_now[0], READ_LATENCY == 2 && probe_next[0]};
 
   // What the frame should be: settings at its start, reads issued, beats handed on.
   reg          active_q;
@@ -156,13 +142,18 @@ module sram_reader_check #(
     wrap = (position >= DEPTH) ? position - DEPTH : position;
   endfunction
   function [1024:0] entry(input [1:0] index);
-    entry = (index == 0) ? probe_skid0 : (index == 1) ? probe_skid1 : (index == 2) ? probe_skid2 : probe_skid3;
+    entry = (index == 0) ? probe_entries[0 +: 1025] : (index == 1) ? probe_entries[1025 +: 1025]
+          : (index == 2) ? probe_entries[2050 +: 1025] : probe_entries[3075 +: 1025];
   endfunction
   function [1024:0] line_word(input [AW:0] k);
     line_word = {k + 1'b1 == lines_q, {(512-AW){1'b0}}, base_r_q + k[AW-1:0], {(512-AW){1'b0}}, base_l_q + k[AW-1:0]};
   endfunction
   function [16:0] side_band(input [1024:0] word);
     side_band = {word[1024:1016], word[504 +: 8]};
+  endfunction
+  // A line as the FIFO holds it: the side band on top, and the ring's entries without it.
+  function [1024:0] as_held(input [1024:0] word);
+    as_held = {RING != 0 ? 17'd0 : side_band(word), word[1015:512], word[503:0]};
   endfunction
   integer i;
 
@@ -199,41 +190,23 @@ module sram_reader_check #(
       else assert (!probe_busy_q && !probe_more && !probe_issue);
       // Every line in the buffer, oldest at the head, and the reads in flight behind them.
       for (i = 0; i < DEPTH; i = i + 1) begin
-        if (i < probe_held) assert (entry(wrap(probe_head + i)) == line_word(handed_q + i));
+        if (i < probe_held) begin
+          assert (entry(wrap(probe_head + i)) == as_held(line_word(handed_q + i)));
+          if (RING != 0) assert (probe_sides[17*i +: 17] == side_band(line_word(handed_q + i)));
+        end
       end
-      if (probe_landing[READ_LATENCY-1])
-        assert (probe_last[READ_LATENCY-1] == (landing_index + 1'b1 == lines_q) && due_q[READ_LATENCY-1]
+      if (RING == 0) assert (probe_sides == 0);
+      if (probe_landing[1])
+        assert (probe_last[1] == (landing_index + 1'b1 == lines_q) && due_q[READ_LATENCY-1]
                 && due_l_q[READ_LATENCY-1] == base_l_q + landing_index[AW-1:0]
                 && due_r_q[READ_LATENCY-1] == base_r_q + landing_index[AW-1:0]);
-      if (READ_LATENCY == 2 && probe_landing[0])
+      if (probe_landing[0])
         assert (probe_last[0] == (landing_index + probe_landing[1] + 1'b1 == lines_q) && due_q[0]
                 && due_l_q[0] == base_l_q + landing_index[AW-1:0] + probe_landing[1]
                 && due_r_q[0] == base_r_q + landing_index[AW-1:0] + probe_landing[1]);
-      if (RING != 0) begin
-        // The ring: the output is the head entry, its side band a register of its own; the tail is
-        // head + held; the write enables and the head select are one-hot copies of them.
-        assert (probe_valid == (probe_held != 0));
-        assert (probe_tail == wrap(probe_head + probe_held));
-        for (i = 0; i < DEPTH; i = i + 1) assert (probe_filled[i] == (i < probe_held));
-        for (i = 0; i < DEPTH; i = i + 1) assert (probe_tail_ahead[i] == (wrap(probe_tail + probe_landing[READ_LATENCY-1]) == i));
-        for (i = 0; i < DEPTH; i = i + 1) begin
-          if (i < probe_held) assert (probe_side_queue[17*i +: 17] == side_band(line_word(handed_q + i)));
-        end
-        for (i = 0; i < DEPTH; i = i + 1) begin
-          assert (probe_hot[i] == (probe_head == i));
-          assert (probe_hot[DEPTH + i] == (probe_landing[READ_LATENCY-1] && probe_tail == i));
-        end
-      end else begin
-        // The bypass: tvalid and the buffer's steering registers.
-        assert (probe_valid == (probe_held != 0 || probe_landing[READ_LATENCY-1]));
-        assert (probe_steer[HEAD_BITS] == (probe_held != 0) && probe_side[HEAD_BITS] == (probe_held != 0));
-        assert (probe_steer[HEAD_BITS-1:0] == probe_head_raw && probe_side[HEAD_BITS-1:0] == probe_head_raw);
-        for (i = 0; i < DEPTH; i = i + 1) begin
-          assert (probe_steer[HEAD_BITS + 1 + i] == !(wrap(i + DEPTH - probe_head) < probe_held));
-        end
-      end
       // While a frame runs, the SRAM answers exactly the reads the reader waits for.
-      if (READ_LATENCY == 1 && active_q) assert (due_q[0] == probe_landing[0]);
+      if (READ_LATENCY == 1 && active_q) assert (due_q[0] == probe_landing[1]);
+      if (READ_LATENCY == 1) assert (probe_next[1] == probe_issue);  // at latency 1 the next clock's landing is this clock's read
     end
   end
 

@@ -23,6 +23,10 @@ BAD = [
     ("predstereo_sram_top", "ADDR_WIDTH", "33", "ADDR_WIDTH_must_be_2_to_32"),
     ("predstereo_sram_reader", "FANOUT_COPIES", "0", "FANOUT_COPIES_must_be_1_to_64"),
     ("predstereo_sram_reader", "ISSUE_AHEAD", "2", "ISSUE_AHEAD_must_be_0_or_1"),
+    ("predstereo_line_fifo", "BUFFER", '"SKID"', "BUFFER_must_be_REGISTERED_or_BYPASS"),
+    ("predstereo_line_fifo", "DEPTH", "5", "DEPTH_must_be_2_to_4_REGISTERED_or_1_to_2_BYPASS"),
+    ("predstereo_line_fifo", "SIDE_WIDTH", "0", "SIDE_WIDTH_must_be_1_to_WIDTH_minus_1"),
+    ("predstereo_line_fifo", "COPIES", "65", "COPIES_must_be_1_to_64_and_at_most_the_sliced_bits"),
     ("predstereo_pick", "WIDTH", "0", "WIDTH_must_be_at_least_1"),
     ("predstereo_delay", "WIDTH", "0", "WIDTH_must_be_at_least_1"),
     ("predstereo_delay", "DEPTH", "-1", "DEPTH_must_not_be_negative"),
@@ -48,9 +52,11 @@ GOOD = [
     ("predstereo_sram_reader", {"READ_LATENCY": "2", "ISSUE_AHEAD": "0"}),
     ("predstereo_adder_tree", {"N_INPUTS": "21", "PIPE_MASK": "16'h003F"}),
     ("predstereo_delay", {"DEPTH": "0"}),
+    ("predstereo_line_fifo", {"BUFFER": '"BYPASS"', "DEPTH": "1"}),
 ]
 GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass", "tree-every-level",
-            "delay-wire"]
+            "delay-wire",
+            "fifo-bypass-1"]
 
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:

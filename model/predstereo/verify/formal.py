@@ -83,6 +83,13 @@ PROOFS = (
     Proof("frame_acc_reset.clearing", "the same for the area profile's accumulators", True),
     Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
+    Proof("line_fifo.registered2", "line FIFO, REGISTERED, 2 entries: every line out once, in order, valid a clock after "
+          "its push, held under back-pressure (k-induction)", True),
+    Proof("line_fifo.registered3", "line FIFO, REGISTERED, 3 entries (the reader's at read latency 1): the same", True),
+    Proof("line_fifo.registered4", "line FIFO, REGISTERED, 4 entries (read latency 2): the same", True),
+    Proof("line_fifo.bypass1", "line FIFO, BYPASS, 1 entry: the same, a push into an empty buffer on the output in its "
+          "clock (k-induction)", True),
+    Proof("line_fifo.bypass2", "line FIFO, BYPASS, 2 entries: the same", True),
     Proof("sram_reader.latency1", "SRAM reader, read latency 1, issue registered ahead: every line once, in order, right "
           "data and tlast, none lost under any tready; start while busy ignored (k-induction)", True),
     Proof("sram_reader.latency2", "SRAM reader, read latency 2: the same, with a ring of four entries (k-induction)", True),

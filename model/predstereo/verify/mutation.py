@@ -50,6 +50,11 @@ READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-1-verilator]"
 READER_1_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-0-verilator]"
 READER_2_DIRECT = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-0-verilator]"
 TOP_SRAM = "tb/top/test_top.py::test_top_sram[verilator-1-SPEED]"
+FIFO = tuple(f"tb/line_fifo/test_line_fifo.py::test_line_fifo[{form}-1025-verilator]"
+             for form in ("REGISTERED-3", "BYPASS-1", "REGISTERED-4", "BYPASS-2", "REGISTERED-2"))
+FIFO_PROOFS = ("line_fifo.registered3", "line_fifo.bypass1", "line_fifo.registered4", "line_fifo.bypass2",
+               "line_fifo.registered2")
+READER_PROOFS = ("sram_reader.latency1", "sram_reader.latency2", "sram_reader.latency1_direct", "sram_reader.latency2_direct")
 TOP_RESET = "tb/top_reset/test_top_reset.py::test_top_reset[verilator-speed-stream-rst]"
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -76,11 +81,11 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
     "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW, TOP_RESET), ("top_protocol", "top_latency.area", "top_latency.speed")),
-    "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM),
-                                 ("sram_reader.latency1", "sram_reader.latency2",
-                                  "sram_reader.latency1_direct", "sram_reader.latency2_direct")),
-    "predstereo_pick.v": ((READER_1, READER_1_DIRECT, TOP_SRAM),
-                          ("sram_reader.latency1", "sram_reader.latency1_direct")),
+    "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM), READER_PROOFS),
+    "predstereo_line_fifo.v": ((*FIFO, READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM),
+                               FIFO_PROOFS + READER_PROOFS),
+    "predstereo_pick.v": ((*FIFO[:2], READER_1, READER_1_DIRECT, TOP_SRAM),
+                          ("line_fifo.registered3", "line_fifo.bypass1", "sram_reader.latency1", "sram_reader.latency1_direct")),
     "predstereo_sram_regs.v": ((TOP_SRAM,), ()),
     "predstereo_sram_top.v": ((TOP_SRAM,), ()),
 }
