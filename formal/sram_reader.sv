@@ -86,7 +86,8 @@ module sram_reader_check #(
   // FIFO's own invariants are asserted inside it (rtl/predstereo_line_fifo.v under FORMAL).
   localparam integer RING  = (ISSUE_AHEAD != 0) ? 1 : 0;
   localparam integer DEPTH = (RING != 0) ? READ_LATENCY + 2 : READ_LATENCY;  // the FIFO's entries
-  wire [2:0]    probe_outstanding;  // dut.credits_q
+  localparam integer CREDIT_BITS = $clog2(DEPTH + 1);  // as the reader sizes credits_q
+  wire [CREDIT_BITS-1:0] probe_outstanding;  // dut.credits_q
   wire [2:0]    probe_held;         // dut.u_fifo.formal_held
   wire [1:0]    probe_head;         // dut.u_fifo.formal_head
   wire [4*1025-1:0] probe_entries;  // dut.u_fifo.formal_entries: entry e in [1025*e +: 1025] (the ring: side bits zero)
