@@ -47,8 +47,10 @@ module frame_acc_reset_check #(
   wire line_has_pixels = line_valid && (line_pixels != {COUNT_WIDTH{1'b0}});
 
   wire                   finaliser_start, handover, finaliser_free, finaliser_free_next, snap_proto_error, snap_overflow;
-  wire [PIXEL_WIDTH-1:0] snap_pixels, snap_l_dark, snap_r_dark;
-  wire [SUM_WIDTH-1:0]   snap_l_red, snap_l_green, snap_l_blue, snap_r_red, snap_r_green, snap_r_blue;
+  wire [3*PIXEL_WIDTH+6*SUM_WIDTH-1:0] snap_totals;
+  wire [PIXEL_WIDTH-1:0] snap_pixels  = snap_totals[0 +: PIXEL_WIDTH];
+  wire [SUM_WIDTH-1:0]   snap_l_red   = snap_totals[PIXEL_WIDTH +: SUM_WIDTH];
+  wire [SUM_WIDTH-1:0]   snap_l_green = snap_totals[PIXEL_WIDTH + SUM_WIDTH +: SUM_WIDTH];
 
   predstereo_frame_acc #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
@@ -77,15 +79,7 @@ module frame_acc_reset_check #(
       .finaliser_free_next(finaliser_free_next),
       .handover           (handover),
       .finaliser_start    (finaliser_start),
-      .snap_pixels        (snap_pixels),
-      .snap_l_red         (snap_l_red),
-      .snap_l_green       (snap_l_green),
-      .snap_l_blue        (snap_l_blue),
-      .snap_l_dark        (snap_l_dark),
-      .snap_r_red         (snap_r_red),
-      .snap_r_green       (snap_r_green),
-      .snap_r_blue        (snap_r_blue),
-      .snap_r_dark        (snap_r_dark),
+      .snap_totals        (snap_totals),
       .snap_proto_error   (snap_proto_error),
       .snap_overflow      (snap_overflow)
   );

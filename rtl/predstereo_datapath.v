@@ -160,9 +160,9 @@ module predstereo_datapath #(
   // --------------------------------------------------------- accumulators
   wire                   finaliser_busy;
   wire                   finaliser_start;
-  wire [PIXEL_WIDTH-1:0] snap_pixels, snap_l_dark, snap_r_dark;
-  wire [PIXEL_WIDTH+7:0] snap_l_red, snap_l_green, snap_l_blue, snap_r_red, snap_r_green, snap_r_blue;
-  wire                   snap_proto_error, snap_overflow;
+  localparam integer TOTALS_WIDTH = 3 * PIXEL_WIDTH + 6 * (PIXEL_WIDTH + 8);  // N, then each image's three sums and dark count
+  wire [TOTALS_WIDTH-1:0] snap_totals;
+  wire                    snap_proto_error, snap_overflow;
 
   predstereo_frame_acc #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
@@ -191,15 +191,7 @@ module predstereo_datapath #(
       .finaliser_free_next(finaliser_free_next),
       .handover           (handover),
       .finaliser_start    (finaliser_start),
-      .snap_pixels        (snap_pixels),
-      .snap_l_red         (snap_l_red),
-      .snap_l_green       (snap_l_green),
-      .snap_l_blue        (snap_l_blue),
-      .snap_l_dark        (snap_l_dark),
-      .snap_r_red         (snap_r_red),
-      .snap_r_green       (snap_r_green),
-      .snap_r_blue        (snap_r_blue),
-      .snap_r_dark        (snap_r_dark),
+      .snap_totals        (snap_totals),
       .snap_proto_error   (snap_proto_error),
       .snap_overflow      (snap_overflow)
   );
@@ -215,15 +207,7 @@ module predstereo_datapath #(
       .clk         (clk),
       .rst         (rst),
       .start       (finaliser_start),
-      .pixels      (snap_pixels),
-      .sum_l_red   (snap_l_red),
-      .sum_l_green (snap_l_green),
-      .sum_l_blue  (snap_l_blue),
-      .dark_l      (snap_l_dark),
-      .sum_r_red   (snap_r_red),
-      .sum_r_green (snap_r_green),
-      .sum_r_blue  (snap_r_blue),
-      .dark_r      (snap_r_dark),
+      .totals      (snap_totals),
       .busy        (finaliser_busy),
       .done        (finaliser_done),
       .brightness_l(feat_brightness_l),
@@ -238,7 +222,7 @@ module predstereo_datapath #(
   reg                   proto_error_q, overflow_q;
   always @(posedge clk) begin
     if (finaliser_done) begin
-      pixels_q      <= snap_pixels;
+      pixels_q      <= snap_totals[PIXEL_WIDTH-1:0];
       proto_error_q <= snap_proto_error;
       overflow_q    <= snap_overflow;
     end

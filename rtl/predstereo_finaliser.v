@@ -19,15 +19,9 @@ module predstereo_finaliser #(
     input  wire                     clk,
     input  wire                     rst,
     input  wire                     start,
-    input  wire [PIXEL_WIDTH-1:0]   pixels,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_red,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_green,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_blue,
-    input  wire [PIXEL_WIDTH-1:0]   dark_l,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_red,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_green,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_blue,
-    input  wire [PIXEL_WIDTH-1:0]   dark_r,
+    // A frame's totals as predstereo_frame_acc packs them, low to high: N,
+    // the left image's red, green, blue sums and dark count, the right's.
+    input  wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] totals,
     output wire                     busy,
     output wire                     done,
     output wire [19:0]              brightness_l,
@@ -35,6 +29,11 @@ module predstereo_finaliser #(
     output wire [19:0]              brightness_r,
     output wire [19:0]              dark_share_r
 );
+
+  localparam integer SUM_WIDTH = PIXEL_WIDTH + 8;
+  wire [PIXEL_WIDTH-1:0] pixels, dark_l, dark_r;
+  wire [SUM_WIDTH-1:0]   sum_l_red, sum_l_green, sum_l_blue, sum_r_red, sum_r_green, sum_r_blue;
+  assign {dark_r, sum_r_blue, sum_r_green, sum_r_red, dark_l, sum_l_blue, sum_l_green, sum_l_red, pixels} = totals;
 
   localparam integer QUOTIENT_WIDTH = 20;
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;

@@ -47,15 +47,10 @@ module predstereo_frame_acc #(
     output wire                      finaliser_free_next,  // finaliser_free of the next clock: the datapath computes its registered tready a clock ahead
     output wire                      handover,
     output wire                      finaliser_start,
-    output wire [PIXEL_WIDTH-1:0]    snap_pixels,
-    output wire [PIXEL_WIDTH+7:0]    snap_l_red,
-    output wire [PIXEL_WIDTH+7:0]    snap_l_green,
-    output wire [PIXEL_WIDTH+7:0]    snap_l_blue,
-    output wire [PIXEL_WIDTH-1:0]    snap_l_dark,
-    output wire [PIXEL_WIDTH+7:0]    snap_r_red,
-    output wire [PIXEL_WIDTH+7:0]    snap_r_green,
-    output wire [PIXEL_WIDTH+7:0]    snap_r_blue,
-    output wire [PIXEL_WIDTH-1:0]    snap_r_dark,
+    // The frame's totals, one packed word, low to high: N, then the left
+    // image's red, green, blue sums (PIXEL_WIDTH + 8 bits each) and dark
+    // count (PIXEL_WIDTH), then the right image's.
+    output wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] snap_totals,
     output wire                      snap_proto_error,
     output wire                      snap_overflow
 );
@@ -325,15 +320,7 @@ module predstereo_frame_acc #(
   end
 
   assign finaliser_start  = start_q;
-  assign snap_pixels      = snap_q[0 +: PIXEL_WIDTH];
-  assign snap_l_red       = snap_q[PIXEL_WIDTH + 0*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_l_green     = snap_q[PIXEL_WIDTH + 1*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_l_blue      = snap_q[PIXEL_WIDTH + 2*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_l_dark      = snap_q[PIXEL_WIDTH + 3*SUM_WIDTH +: PIXEL_WIDTH];
-  assign snap_r_red       = snap_q[2*PIXEL_WIDTH + 3*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_r_green     = snap_q[2*PIXEL_WIDTH + 4*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_r_blue      = snap_q[2*PIXEL_WIDTH + 5*SUM_WIDTH +: SUM_WIDTH];
-  assign snap_r_dark      = snap_q[2*PIXEL_WIDTH + 6*SUM_WIDTH +: PIXEL_WIDTH];
+  assign snap_totals      = snap_q;
   assign snap_proto_error = snap_proto_q;
   assign snap_overflow    = snap_overflow_q;
 

@@ -35,6 +35,19 @@ def frames(rng: np.random.Generator, count: int) -> list[tuple[int, np.ndarray, 
     return out
 
 
+def pack_totals(n: int, sums: np.ndarray, dark: np.ndarray) -> int:
+    """A frame's totals as predstereo_frame_acc packs them, low to high: N, then per image red, green, blue, dark."""
+    sum_width = PIXEL_WIDTH + 8
+    word, lsb = n, PIXEL_WIDTH
+    for side in range(2):
+        for channel in range(3):
+            word |= int(sums[side, channel]) << lsb
+            lsb += sum_width
+        word |= int(dark[side]) << lsb
+        lsb += PIXEL_WIDTH
+    return word
+
+
 @cocotb.test(timeout_time=200, timeout_unit="ms")
 async def features_match(dut: object) -> None:
     rng, seed = bench_rng(61)
@@ -43,11 +56,7 @@ async def features_match(dut: object) -> None:
     await start_clock_and_reset(dut)
     run_clocks = set()
     for n, sums, dark in frames(rng, 60):
-        dut.pixels.value = n
-        for side, name in enumerate(("l", "r")):
-            for channel, colour in enumerate(("red", "green", "blue")):
-                getattr(dut, f"sum_{name}_{colour}").value = int(sums[side, channel])
-            getattr(dut, f"dark_{name}").value = int(dark[side])
+        dut.totals.value = pack_totals(n, sums, dark)
         dut.start.value = 1
         await FallingEdge(dut.clk)
         clocks = 1

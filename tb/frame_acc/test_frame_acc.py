@@ -96,10 +96,7 @@ async def frames_match(dut: object) -> None:
         assert clock < 100_000, f"{len(snapshots)} of {len(frames)} frames after {clock} clocks"
         handover = int(dut.handover.value)
         if int(dut.finaliser_start.value):
-            snapshots.append({"pixels": int(dut.snap_pixels.value),
-                              **{name: int(getattr(dut, f"snap_{name}").value) for name in CHANNELS},
-                              "l_dark": int(dut.snap_l_dark.value), "r_dark": int(dut.snap_r_dark.value),
-                              "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))})
+            snapshots.append(snapshot(dut, width))
             busy_left = int(rng.choice([0, 1, 5, int(rng.integers(0, 300))]))
         dut.finaliser_busy.value = int(busy_left > 0)
         busy_left = max(0, busy_left - 1)
@@ -128,10 +125,16 @@ async def frames_match(dut: object) -> None:
         assert overflowed, "no frame reached the overflow at this width"
 
 
-def snapshot(dut: object) -> dict[str, int | bool]:
-    return {"pixels": int(dut.snap_pixels.value), **{name: int(getattr(dut, f"snap_{name}").value) for name in CHANNELS},
-            "l_dark": int(dut.snap_l_dark.value), "r_dark": int(dut.snap_r_dark.value),
-            "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))}
+def snapshot(dut: object, pixel_width: int) -> dict[str, int | bool]:
+    """The snapshot's fields, unpacked from snap_totals (low to high: N, each image's three sums and dark count)."""
+    sum_width = pixel_width + 8
+    names = ["pixels", *(f"{side}_{field}" for side in ("l", "r") for field in ("red", "green", "blue", "dark"))]
+    widths = [pixel_width, *([sum_width] * 3 + [pixel_width]) * 2]
+    word, fields, lsb = int(dut.snap_totals.value), {}, 0
+    for name, field_width in zip(names, widths, strict=True):
+        fields[name] = (word >> lsb) & ((1 << field_width) - 1)
+        lsb += field_width
+    return {**fields, "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))}
 
 
 @cocotb.test(timeout_time=200, timeout_unit="ms")
@@ -162,7 +165,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
             dut.rst.value = int(clock == offset)
             await FallingEdge(dut.clk)
             if clock < offset and int(dut.finaliser_start.value):
-                snapshots.append(snapshot(dut))
+                snapshots.append(snapshot(dut, width))
         dut.rst.value = 0
         drive_side(dut, None)
         drive_sums(dut, None)
@@ -172,7 +175,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
         after: list[dict[str, int | bool]] = []
         for _ in range(40):
             if int(dut.finaliser_start.value):
-                after.append(snapshot(dut))
+                after.append(snapshot(dut, width))
             chosen = queue.pop(0) if queue else (None, False)
             drive_side(dut, *chosen)
             drive_sums(dut, sums_line if ahead else chosen[0])
