@@ -16,15 +16,7 @@ module finaliser_check #(
 ) (
     input wire        clk,
     input wire        start,
-    input wire [23:0] pixels,
-    input wire [31:0] sum_l_red,
-    input wire [31:0] sum_l_green,
-    input wire [31:0] sum_l_blue,
-    input wire [23:0] dark_l,
-    input wire [31:0] sum_r_red,
-    input wire [31:0] sum_r_green,
-    input wire [31:0] sum_r_blue,
-    input wire [23:0] dark_r
+    input wire [3*24+6*32-1:0] totals  // any frame's totals (N, sums, dark counts; packed as predstereo_frame_acc packs them)
 );
 
   localparam integer RUN = `FINALISER_RUN;  // accepted start to done (model/predstereo/timing.py FINALISER_RUN)
@@ -44,15 +36,7 @@ module finaliser_check #(
       .clk         (clk),
       .rst         (rst),
       .start       (start),
-      .pixels      (pixels),
-      .sum_l_red   (sum_l_red),
-      .sum_l_green (sum_l_green),
-      .sum_l_blue  (sum_l_blue),
-      .dark_l      (dark_l),
-      .sum_r_red   (sum_r_red),
-      .sum_r_green (sum_r_green),
-      .sum_r_blue  (sum_r_blue),
-      .dark_r      (dark_r),
+      .totals      (totals),
       .busy        (busy),
       .done        (done),
       .brightness_l(brightness_l),

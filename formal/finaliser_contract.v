@@ -18,15 +18,7 @@ module predstereo_finaliser #(
     input  wire                     rst,
     input  wire                     start,
     /* verilator lint_off UNUSEDSIGNAL */
-    input  wire [PIXEL_WIDTH-1:0]   pixels,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_red,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_green,
-    input  wire [PIXEL_WIDTH+7:0]   sum_l_blue,
-    input  wire [PIXEL_WIDTH-1:0]   dark_l,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_red,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_green,
-    input  wire [PIXEL_WIDTH+7:0]   sum_r_blue,
-    input  wire [PIXEL_WIDTH-1:0]   dark_r,
+    input  wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] totals,
     /* verilator lint_on UNUSEDSIGNAL */
     output wire                     busy,
     output wire                     done,

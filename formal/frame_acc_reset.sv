@@ -17,7 +17,7 @@
 
 module frame_acc_reset_check #(
     parameter integer CLEARING   = 0,  // the module's forms: staged (speed profile) or clearing (area profile)
-    parameter integer SIDE_AHEAD = 0,
+    parameter integer SUMS_LATENCY = 0,  // 0 or 1: clocks from a line's side band to its sums
     parameter integer PIXEL_WIDTH = 6,  // N's width
     parameter integer LINE_WIDTH  = 4,  // a line's channel sum
     parameter integer COUNT_WIDTH = 5   // a line's pixel count (the module's contract: up to 21)
@@ -57,7 +57,7 @@ module frame_acc_reset_check #(
       .LINE_WIDTH (LINE_WIDTH),
       .COUNT_WIDTH(COUNT_WIDTH),
       .CLEARING   (CLEARING),
-      .SIDE_AHEAD (SIDE_AHEAD)
+      .SUMS_LATENCY(SUMS_LATENCY)
   ) dut (
       .clk                (clk),
       .rst                (rst),
@@ -102,7 +102,7 @@ module frame_acc_reset_check #(
   wire       side_valid, side_has, side_last;
   wire [COUNT_WIDTH-1:0] side_pixels;
   generate
-    if (SIDE_AHEAD == 1) begin : g_ahead
+    if (SUMS_LATENCY == 1) begin : g_later
       reg       valid_q = 1'b0, has_q = 1'b0, last_q = 1'b0;
       reg [COUNT_WIDTH-1:0] pixels_q = {COUNT_WIDTH{1'b0}};
       always @(posedge clk) begin

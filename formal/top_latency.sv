@@ -82,13 +82,13 @@ module top_latency_check #(
   wire                        probe_discard;      // dut.discard_q: the rest of a frame cut by a soft reset is being dropped
   // Where the frames inside are, for the induction's count invariant.
   wire [1:0]                  probe_pending;      // line interface pending_q: last beat in, not handed to the finaliser
-  wire                        probe_start;        // frame_acc start_q: handed over, the finaliser starts
+  wire                        probe_start;        // frame_handover start_q: handed over, the finaliser starts
   wire [8:0]                  probe_run;          // the finaliser contract's clocks_q: 0 idle, else in its run
   wire                        probe_features;     // feat_valid: the predictor starts
   wire [PREDICTOR_CLOCKS-1:0] probe_predicting;   // the predictor contract's started_q: one bit a frame in it
-  wire                        probe_gate_valid;   // frame_acc gate_valid: a line reaches the sums
-  wire                        probe_gate_last;    // frame_acc gate_last: that line ends its frame
-  wire                        probe_ready;        // frame_acc ready_q: a finished frame waits for the handover
+  wire                        probe_gate_valid;   // frame_acc added_valid: a line reaches the sums
+  wire                        probe_gate_last;    // frame_acc added_last: that line ends its frame
+  wire                        probe_ready;        // frame_handover ready_q: a finished frame waits for the handover
   wire                        probe_beat_in;      // line interface beat_in: the datapath takes a beat
 
   // A reset drops what is inside at the end of the clocks it covers; a

@@ -139,23 +139,7 @@ module predstereo_datapath #(
   // Whether a line adds pixels, decided here and carried beside the
   // count: at the accumulators it would be two LUT levels after their
   // carry chain.
-  wire       line_has_pixels = line_valid && (line_pixels != 5'd0);
-  wire       tree_valid, tree_has_pixels, tree_last, tree_proto_error;
-  wire [4:0] tree_pixels;
-
-  // The staged accumulators take the side band a clock before the sums
-  // (their SIDE_AHEAD) when a registered tree level leaves room for it.
-  localparam integer SIDE_AHEAD = (STAGED == 1 && TREE_LATENCY > 0) ? 1 : 0;
-
-  predstereo_delay #(
-      .WIDTH(9),
-      .DEPTH(TREE_LATENCY - SIDE_AHEAD)
-  ) u_side (
-      .clk     (clk),
-      .rst     (rst),
-      .in_bits ({line_valid, line_has_pixels, line_last, line_proto_error, line_pixels}),
-      .out_bits({tree_valid, tree_has_pixels, tree_last, tree_proto_error, tree_pixels})
-  );
+  wire line_has_pixels = line_valid && (line_pixels != 5'd0);
 
   // --------------------------------------------------------- accumulators
   wire                   finaliser_busy;
@@ -165,19 +149,19 @@ module predstereo_datapath #(
   wire                    snap_proto_error, snap_overflow;
 
   predstereo_frame_acc #(
-      .PIXEL_WIDTH(PIXEL_WIDTH),
-      .LINE_WIDTH (SUM_WIDTH),
-      .COUNT_WIDTH(COUNT_WIDTH),
-      .CLEARING   (1 - STAGED),
-      .SIDE_AHEAD (SIDE_AHEAD)
+      .PIXEL_WIDTH (PIXEL_WIDTH),
+      .LINE_WIDTH  (SUM_WIDTH),
+      .COUNT_WIDTH (COUNT_WIDTH),
+      .CLEARING    (1 - STAGED),
+      .SUMS_LATENCY(TREE_LATENCY)
   ) u_acc (
       .clk                (clk),
       .rst                (rst),
-      .line_valid         (tree_valid),
-      .line_has_pixels    (tree_has_pixels),
-      .line_last          (tree_last),
-      .line_proto_error   (tree_proto_error),
-      .line_pixels        ({1'b0, tree_pixels}),
+      .line_valid         (line_valid),
+      .line_has_pixels    (line_has_pixels),
+      .line_last          (line_last),
+      .line_proto_error   (line_proto_error),
+      .line_pixels        ({1'b0, line_pixels}),
       .line_l_red         (l_red),
       .line_l_green       (l_green),
       .line_l_blue        (l_blue),

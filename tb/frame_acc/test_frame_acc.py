@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-"""predstereo_frame_acc, both forms (staged running totals, with the side band aligned or a clock
-ahead of the sums, and clearing accumulators): random lines in, each frame's snapshot out at its
-handover, against a plain Python sum of the lines the count stage takes (a line is taken while N
-stays within PIXEL_WIDTH bits; the first one past it flags overflow, and so do the rest).
+"""predstereo_frame_acc (predstereo_frame_count, _sums and _handover), both forms (staged running
+totals and clearing accumulators), with the sums 0, 1 or 5 clocks after their line's side band
+(SUMS_LATENCY: the count then decides a clock ahead in the staged form): random lines in, each
+frame's snapshot out at its handover, against a plain Python sum of the lines the count takes (a
+line is taken while N stays within PIXEL_WIDTH bits; the first one past it flags overflow, and so
+do the rest).
 
 A model finaliser is busy for a random time after each start. The source keeps the datapath's
 rule: after a frame's last line, the next frame's first line waits for the handover (it may
@@ -11,6 +13,7 @@ arrive in the handover clock itself).
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import cocotb
@@ -58,7 +61,7 @@ def expected(frame: list[Line], width: int) -> dict[str, int | bool]:
 
 
 def drive_side(dut: object, line: Line | None, last: bool = False) -> None:
-    """The side band: with SIDE_AHEAD, a clock before the line's sums."""
+    """The side band: SUMS_LATENCY clocks before the line's sums."""
     dut.line_valid.value = int(line is not None)
     dut.line_has_pixels.value = int(line is not None and line.pixels > 0)
     dut.line_last.value = int(last)
@@ -73,12 +76,28 @@ def drive_sums(dut: object, line: Line | None) -> None:
     dut.line_r_dark.value = line.dark[1] if line else 0
 
 
+class LaterSums:
+    """The lines whose sums are due: each line's sums go in SUMS_LATENCY clocks after its side band."""
+
+    def __init__(self, latency: int) -> None:
+        self.latency = latency
+        self.clear()
+
+    def clear(self) -> None:
+        self.due: deque[Line | None] = deque([None] * self.latency)
+
+    def shift(self, line: Line | None) -> Line | None:
+        """Queue this clock's line; return the one whose sums go in now."""
+        self.due.append(line)
+        return self.due.popleft()
+
+
 @cocotb.test(timeout_time=200, timeout_unit="ms")
 async def frames_match(dut: object) -> None:
     width = int(bench_params().get("PIXEL_WIDTH", 24))
     rng, seed = bench_rng(63)
     dut._log.info("seed %d", seed)
-    ahead = int(bench_params().get("SIDE_AHEAD", 0)) == 1
+    sums_later = LaterSums(int(bench_params().get("SUMS_LATENCY", 0)))
     dut.finaliser_busy.value = 0
     drive_side(dut, None)
     drive_sums(dut, None)
@@ -89,7 +108,6 @@ async def frames_match(dut: object) -> None:
     busy_left = 0
     queue = [(line, index == len(frame) - 1) for frame in frames for index, line in enumerate(frame)]
     waiting = False  # a last line went in and its frame has not been handed over yet
-    sums_line: Line | None = None  # with SIDE_AHEAD: the line whose side band went in a clock ago
     clock = 0
     while len(snapshots) < len(frames):
         clock += 1
@@ -102,19 +120,15 @@ async def frames_match(dut: object) -> None:
         busy_left = max(0, busy_left - 1)
         if handover:
             waiting = False
-        # With SIDE_AHEAD the line chosen now has its sums driven a clock later, so the first
-        # line after a frame's end arrives a clock after the handover at the earliest (the
-        # datapath bench covers arrival in the handover clock itself).
+        # With SUMS_LATENCY > 0 the line chosen now has its sums driven later, so the first
+        # line after a frame's end arrives after the handover clock (the datapath bench covers
+        # arrival in the handover clock itself).
         chosen: tuple[Line | None, bool] = (None, False)
         if queue and not waiting and rng.random() < 0.85:
             chosen = queue.pop(0)
             waiting = chosen[1]
         drive_side(dut, *chosen)
-        if ahead:
-            drive_sums(dut, sums_line)
-            sums_line = chosen[0]
-        else:
-            drive_sums(dut, chosen[0])
+        drive_sums(dut, sums_later.shift(chosen[0]))
         await FallingEdge(dut.clk)
     for index, (frame, got) in enumerate(zip(frames, snapshots, strict=True)):
         want = expected(frame, width)
@@ -143,7 +157,7 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
     then a frame B: B's snapshot is B's lines alone, and A gives none after the reset."""
     width = int(bench_params().get("PIXEL_WIDTH", 24))
     rng, _ = bench_rng(64)
-    ahead = int(bench_params().get("SIDE_AHEAD", 0)) == 1
+    sums_later = LaterSums(int(bench_params().get("SUMS_LATENCY", 0)))
     dut.finaliser_busy.value = 0
     drive_side(dut, None)
     drive_sums(dut, None)
@@ -154,14 +168,13 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
     for offset in range(len(frame_a) + 12):
         snapshots: list[dict[str, int | bool]] = []
         schedule = [(line, index == len(frame_a) - 1) for index, line in enumerate(frame_a)]
-        sums_line: Line | None = None
+        sums_later.clear()
         for clock in range(offset + 1):
             chosen = schedule[clock] if clock < len(schedule) else (None, False)
             if clock == offset:
                 chosen = (None, False)  # the source is reset with the block
             drive_side(dut, *chosen)
-            drive_sums(dut, sums_line if ahead else chosen[0])
-            sums_line = chosen[0]
+            drive_sums(dut, sums_later.shift(chosen[0]))
             dut.rst.value = int(clock == offset)
             await FallingEdge(dut.clk)
             if clock < offset and int(dut.finaliser_start.value):
@@ -171,23 +184,22 @@ async def reset_in_every_clock_of_a_frame(dut: object) -> None:
         drive_sums(dut, None)
         await FallingEdge(dut.clk)
         queue = [(line, index == len(frame_b) - 1) for index, line in enumerate(frame_b)]
-        sums_line = None
+        sums_later.clear()
         after: list[dict[str, int | bool]] = []
         for _ in range(40):
             if int(dut.finaliser_start.value):
                 after.append(snapshot(dut, width))
             chosen = queue.pop(0) if queue else (None, False)
             drive_side(dut, *chosen)
-            drive_sums(dut, sums_line if ahead else chosen[0])
-            sums_line = chosen[0]
+            drive_sums(dut, sums_later.shift(chosen[0]))
             await FallingEdge(dut.clk)
         assert snapshots in ([], [expected(frame_a, width)]), f"rst {offset} clocks into A: A's snapshot {snapshots}"
         assert after == [expected(frame_b, width)], f"rst {offset} clocks into A: after it {after}, want B alone"
 
 
 @pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize(("clearing", "side_ahead"), [(0, 0), (0, 1), (1, 0)])
+@pytest.mark.parametrize(("clearing", "sums_latency"), [(0, 0), (0, 1), (0, 5), (1, 0), (1, 1)])
 @pytest.mark.parametrize("width", [10, 24])
-def test_frame_acc(sim: str, clearing: int, side_ahead: int, width: int) -> None:
-    run("predstereo_frame_acc", __file__, sim, {"CLEARING": clearing, "SIDE_AHEAD": side_ahead, "PIXEL_WIDTH": width,
+def test_frame_acc(sim: str, clearing: int, sums_latency: int, width: int) -> None:
+    run("predstereo_frame_acc", __file__, sim, {"CLEARING": clearing, "SUMS_LATENCY": sums_latency, "PIXEL_WIDTH": width,
                                                "LINE_WIDTH": 13, "COUNT_WIDTH": 6})

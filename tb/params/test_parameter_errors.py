@@ -43,6 +43,11 @@ BAD = [
     ("predstereo_line_interface", "STAGED", "2", "STAGED_must_be_0_or_1"),
     ("predstereo_tree", "FEATURE_WIDTH", "30", "FEATURE_WIDTH_must_be_1_to_29"),
     ("predstereo_tree", "LEAF_WIDTH", "0", "LEAF_WIDTH_must_be_at_least_1"),
+    ("predstereo_frame_acc", "SUMS_LATENCY", "17", "SUMS_LATENCY_must_be_0_to_16"),
+    ("predstereo_frame_count", "DECISION_LATENCY", "2", "DECISION_LATENCY_must_be_0_or_1"),
+    ("predstereo_frame_count", "PIXEL_WIDTH", "5", "PIXEL_WIDTH_must_exceed_COUNT_WIDTH"),
+    ("predstereo_frame_sums", "CLEARING", "2", "CLEARING_must_be_0_or_1"),
+    ("predstereo_frame_sums", "LINE_WIDTH", "33", "LINE_WIDTH_must_be_1_to_PIXEL_WIDTH_plus_8"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),
@@ -53,10 +58,11 @@ GOOD = [
     ("predstereo_adder_tree", {"N_INPUTS": "21", "PIPE_MASK": "16'h003F"}),
     ("predstereo_delay", {"DEPTH": "0"}),
     ("predstereo_line_fifo", {"BUFFER": '"BYPASS"', "DEPTH": "1"}),
+    ("predstereo_frame_acc", {"CLEARING": "1", "SUMS_LATENCY": "1"}),
 ]
 GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass", "tree-every-level",
             "delay-wire",
-            "fifo-bypass-1"]
+            "fifo-bypass-1", "acc-clearing-late"]
 
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:

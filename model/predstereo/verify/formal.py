@@ -79,8 +79,11 @@ PROOFS = (
     Proof("predictor.walk", "tree walk: the same, 15 clocks (k-induction)", True),
     Proof("frame_acc_reset.staged", "accumulators, speed profile: after a reset in any clock every snapshot is the lines "
           "taken after it (BMC 14)", True),
-    Proof("frame_acc_reset.staged_ahead", "the same with the side band a clock ahead (SIDE_AHEAD 1, the speed profile's build)", True),
+    Proof("frame_acc_reset.staged_late", "the same with the sums a clock after the side band (the count decides a clock "
+          "ahead, as in the speed profile)", True),
     Proof("frame_acc_reset.clearing", "the same for the area profile's accumulators", True),
+    Proof("frame_acc_reset.clearing_late", "the same with the sums a clock after the side band (the area profile's "
+          "alignment)", True),
     Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("line_fifo.registered2", "line FIFO, REGISTERED, 2 entries: every line out once, in order, valid a clock after "

@@ -56,6 +56,11 @@ FIFO_PROOFS = ("line_fifo.registered3", "line_fifo.bypass1", "line_fifo.register
                "line_fifo.registered2")
 READER_PROOFS = ("sram_reader.latency1", "sram_reader.latency2", "sram_reader.latency1_direct", "sram_reader.latency2_direct")
 TOP_RESET = "tb/top_reset/test_top_reset.py::test_top_reset[verilator-speed-stream-rst]"
+# test_frame_acc[PIXEL_WIDTH-CLEARING-SUMS_LATENCY-simulator]
+ACCUMULATORS = ((*(f"tb/frame_acc/test_frame_acc.py::test_frame_acc[10-{form}-verilator]"
+                   for form in ("0-1", "0-0", "1-0", "1-1", "0-5")), DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA),
+                ("frame_acc_reset.staged", "frame_acc_reset.staged_late", "frame_acc_reset.clearing",
+                 "frame_acc_reset.clearing_late", "top_latency.area", "top_latency.speed"))
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_dark_detect.v": (("tb/dark_detect/test_dark_detect.py::test_dark_detect[verilator]",), ("dark_detect",)),
@@ -65,12 +70,8 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_squarer.v": (("tb/squarer",), ("squarer.mul", "squarer.control")),
     "predstereo_divider.v": (("tb/divider",), ("divider.free_d4q4", "divider.control")),
     "predstereo_weight.v": (("tb/weight/test_weight.py::test_weight[verilator]", DATAPATH), ()),
-    "predstereo_frame_acc.v": (("tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-1-verilator]",
-                                "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-0-0-verilator]",
-                                "tb/frame_acc/test_frame_acc.py::test_frame_acc[10-1-0-verilator]",
-                                DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA),
-                               ("frame_acc_reset.staged", "frame_acc_reset.staged_ahead", "frame_acc_reset.clearing",
-                                "top_latency.area", "top_latency.speed")),
+    **{name: ACCUMULATORS for name in ("predstereo_frame_acc.v", "predstereo_frame_count.v", "predstereo_frame_sums.v",
+                                       "predstereo_frame_handover.v")},
     "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ("finaliser.serial",)),
     "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
     "predstereo_line_interface.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
