@@ -72,7 +72,7 @@ def measure(name: str, top: str, params: dict, folder: Path) -> dict:
             "osu018_um2": osu.area_um2, "osu018_cells": osu.cells, "osu018_fmax_mhz": fmax, "sky130_hd_um2": sky.area_um2}
 
 
-def run(out: Path, include_table: bool = True, modules: dict | None = None, work: Path = SYNTH_DIR) -> dict:
+def run(out: Path, include_table: bool = True, modules: dict | None = None, work: Path = SYNTH_DIR / "area") -> dict:
     if not OSU018_LIB.is_file():
         raise InputError(f"{OSU018_LIB}: missing; install it with: sudo apt-get install -y qflow-tech-osu018 opensta")
     folder = prepare(work)

@@ -108,7 +108,7 @@ def seeds_summary(tag: str, name: str, seeds: tuple, folder: Path, speed: int) -
             "min_fmax_mhz": min(fmaxes) if fmaxes else None, "resources": summarize(runs[0]["utilization"])}
 
 
-def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "predstereo_top", work: Path = SYNTH_DIR,
+def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "predstereo_top", work: Path = SYNTH_DIR / "fpga",
         grades: dict = GRADES) -> dict:
     folder = prepare(work)
     # The first call compiles nextpnr's WebAssembly into the cache: pay it
