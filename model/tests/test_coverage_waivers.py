@@ -18,8 +18,8 @@ def test_one_bit_controls_are_not_waived_as_sums(name: str) -> None:
 
 
 def test_a_bit_below_the_range_stays_a_hole() -> None:
-    assert explained(toggle("predstereo_frame_acc", "snap_l_red[25]:0->1"))
-    assert explained(toggle("predstereo_frame_acc", "snap_l_red[3]:0->1")) == ""
+    assert explained(toggle("predstereo_frame_count", "count_q[20]:0->1"))
+    assert explained(toggle("predstereo_frame_count", "count_q[3]:0->1")) == ""
 
 
 def test_strided_ranges() -> None:

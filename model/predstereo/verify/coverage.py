@@ -120,18 +120,31 @@ TOGGLE_WAIVERS: tuple[Waiver, ...] = (
            "the popcount tree's level-2 and -3 nodes: at most 21 one-bit operands never set a node's top bit"),
     Waiver("predstereo_adder_tree", r"g_level\[[45]\]\..*", "23",
            "the popcount tree's level-4 and -5 nodes: at most 21 one-bit operands never set a node's top bit"),
-    Waiver("predstereo_(datapath|frame_acc|line_stats)", r"(l|r|line_l|line_r)_dark|line_pixels|sums_pixels|dark_count",
-           "5", LINE_COUNT),
-    Waiver("predstereo_(datapath|frame_acc)", r"snap_[lr]_(red|green|blue)", "20:", SUMS),
-    Waiver("predstereo_(datapath|frame_acc)", r"snap_[lr]_dark", "12:", SUMS),
-    Waiver("predstereo_(datapath|frame_acc|regs|top)", r"snap_pixels|feat_pixels|pixels_q|pixels|result_pixels", "14:",
+    Waiver("predstereo_(datapath|frame_acc|frame_count|frame_sums|line_stats)",
+           r"(l|r|line_l|line_r)_dark|line_pixels|sums_pixels|dark_count", "5", LINE_COUNT),
+    Waiver("predstereo_frame_acc", "count_side", "5", LINE_COUNT),
+    Waiver("predstereo_delay", r"g_stages\.stage_q\[[1-9]\]", "5",
+           "the accumulators' side band ({valid, has_pixels, last, proto_error, pixels}) carries the line's pixel count in "
+           "COUNT_WIDTH (6) bits, and it holds at most 21: bit 5 never rises in the stages after the first (whose bit 5 "
+           "another delay of the block toggles)"),
+    Waiver("predstereo_(datapath|frame_acc|frame_sums|finaliser)", r"snap_totals|totals", "4,12",
+           "the frame totals' bus (N, then each image's sums and dark count) is toggle-covered only where it is at "
+           "most 256 bits, Verilator's --coverage-max-width: at PIXEL_WIDTH 10, in the overflow bench's six frames, "
+           "where N's bit 4 and left red's bit 2 never fall. At 24 bits its fields are covered one by one inside the "
+           "finaliser (pixels, sum_*, dark_*)"),
+    Waiver("predstereo_(datapath|frame_acc|regs|top|finaliser)", r"feat_pixels|pixels_q|pixels|result_pixels", "14:",
            SUMS),
-    Waiver("predstereo_frame_acc", r"raw_(q|next)", "19:", SUMS),
-    Waiver("predstereo_frame_acc", r"addend|g_staged\.addend_q|g_staged\.line_word_q|line_in",
+    Waiver("predstereo_frame_count", r"count_q", "19:", SUMS),
+    Waiver("predstereo_frame_sums", r"g_clearing\.addend|g_staged\.addend_q|g_staged\.line_word_q|line_in",
            "5:10,23:28,41,59,73,91,105,123,137",
            "the top bits of each field of a line's word (the line sums' and counts' bits above what one line of the "
            "benches' pixels reaches)"),
     Waiver("predstereo_regs", "frame_count_q", "6:", SUMS),
+    Waiver("predstereo_line_fifo", r"g_ring\.g_slice\[\d+\]\.picked\[0\]", "all",
+           "the seed of each slice's OR chain over the entries: zero by construction"),
+    Waiver("predstereo_line_fifo", r"g_ring\.filled_behind", "3",
+           "no line is behind the last place: the top bit is zero by construction at DEPTH 4 (at DEPTH 2 and 3 the "
+           "same bit index belongs to a place a DEPTH 4 build fills)"),
     Waiver("predstereo_finaliser", r"dividend_q|pairs_q", "0:8",
            "a dividend's low 8 bits: the 8.8 quotient's fraction is made by shifting the sum up 8 bits, so they are zero"),
     Waiver("predstereo_finaliser", "dividend_q", "43", SUMS),
@@ -155,9 +168,6 @@ TOGGLE_WAIVERS: tuple[Waiver, ...] = (
            "the three luma weights are constants (SPEC 1.3: 62, 177, 17): bit 6 is set by none of them"),
     Waiver("predstereo_top", r"overflow(_q)?", "all",
            "a frame of more than 2^24 pixels at the top (800,000 beats); the 10-bit overflow bench covers the flag's path"),
-    Waiver("predstereo_sram_(reader|regs|top)", r".*(lines|to_issue_q|addr|base).*", "all",
-           "SRAM frame lengths and addresses beyond the benches' (up to 300 lines in ADDR_WIDTH 10, 12 or 20 bits): the "
-           "counters' and registers' upper bits"),
 )
 
 
