@@ -14,7 +14,7 @@ import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.features import features_from_sums
 from predstereo.runners.cocotb_runner import SIMULATORS
-from predstereo.tb.common import start_clock_and_reset
+from predstereo.tb.common import pack_totals, start_clock_and_reset
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import bench_parameters, run
 
@@ -35,19 +35,6 @@ def frames(rng: np.random.Generator, count: int) -> list[tuple[int, np.ndarray, 
     return out
 
 
-def pack_totals(n: int, sums: np.ndarray, dark: np.ndarray) -> int:
-    """A frame's totals as predstereo_frame_acc packs them, low to high: N, then per image red, green, blue, dark."""
-    sum_width = PIXEL_WIDTH + 8
-    word, lsb = n, PIXEL_WIDTH
-    for side in range(2):
-        for channel in range(3):
-            word |= int(sums[side, channel]) << lsb
-            lsb += sum_width
-        word |= int(dark[side]) << lsb
-        lsb += PIXEL_WIDTH
-    return word
-
-
 @cocotb.test(timeout_time=200, timeout_unit="ms")
 async def features_match(dut: object) -> None:
     rng, seed = bench_rng(61)
@@ -56,7 +43,9 @@ async def features_match(dut: object) -> None:
     await start_clock_and_reset(dut)
     run_clocks = set()
     for n, sums, dark in frames(rng, 60):
-        dut.totals.value = pack_totals(n, sums, dark)
+        dut.totals.value = pack_totals({"pixels": n, "l_dark": dark[0], "r_dark": dark[1],
+                                        **{f"{side}_{colour}": sums[i, c] for i, side in enumerate("lr")
+                                           for c, colour in enumerate(("red", "green", "blue"))}}, PIXEL_WIDTH)
         dut.start.value = 1
         await FallingEdge(dut.clk)
         clocks = 1

@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.runners.cocotb_runner import SIMULATORS
-from predstereo.tb.common import bench_params, start_clock_and_reset
+from predstereo.tb.common import bench_params, start_clock_and_reset, unpack_totals
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import run
 
@@ -140,15 +140,9 @@ async def frames_match(dut: object) -> None:
 
 
 def snapshot(dut: object, pixel_width: int) -> dict[str, int | bool]:
-    """The snapshot's fields, unpacked from snap_totals (low to high: N, each image's three sums and dark count)."""
-    sum_width = pixel_width + 8
-    names = ["pixels", *(f"{side}_{field}" for side in ("l", "r") for field in ("red", "green", "blue", "dark"))]
-    widths = [pixel_width, *([sum_width] * 3 + [pixel_width]) * 2]
-    word, fields, lsb = int(dut.snap_totals.value), {}, 0
-    for name, field_width in zip(names, widths, strict=True):
-        fields[name] = (word >> lsb) & ((1 << field_width) - 1)
-        lsb += field_width
-    return {**fields, "proto": bool(int(dut.snap_proto_error.value)), "overflow": bool(int(dut.snap_overflow.value))}
+    """The snapshot's fields, unpacked from snap_totals, and the frame's flags."""
+    return {**unpack_totals(int(dut.snap_totals.value), pixel_width), "proto": bool(int(dut.snap_proto_error.value)),
+            "overflow": bool(int(dut.snap_overflow.value))}
 
 
 @cocotb.test(timeout_time=200, timeout_unit="ms")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -75,3 +75,30 @@ async def clock_checking_done(dut: SimHandleBase, until: int, expected: dict[int
 def pack(values: Sequence[int] | np.ndarray, width: int) -> int:
     """Values as one bus word, element i in bits [width*i +: width]: how every vector port of the RTL is laid out."""
     return sum(int(v) << (width * i) for i, v in enumerate(np.asarray(values).tolist()))
+
+
+# The frame totals' bus (predstereo_frame_acc's snap_totals, predstereo_finaliser's totals), low to high.
+TOTALS_FIELDS = ("pixels", "l_red", "l_green", "l_blue", "l_dark", "r_red", "r_green", "r_blue", "r_dark")
+
+
+def totals_widths(pixel_width: int) -> tuple[int, ...]:
+    """Each field's width, in TOTALS_FIELDS order: N and the dark counts PIXEL_WIDTH bits, a channel sum 8 more."""
+    return tuple(pixel_width if f == "pixels" or f.endswith("_dark") else pixel_width + 8 for f in TOTALS_FIELDS)
+
+
+def pack_totals(fields: Mapping[str, int], pixel_width: int) -> int:
+    """The totals bus word of these fields (every one of TOTALS_FIELDS)."""
+    word, lsb = 0, 0
+    for name, width in zip(TOTALS_FIELDS, totals_widths(pixel_width), strict=True):
+        word |= int(fields[name]) << lsb
+        lsb += width
+    return word
+
+
+def unpack_totals(word: int, pixel_width: int) -> dict[str, int]:
+    """The fields of a totals bus word, by TOTALS_FIELDS name."""
+    fields, lsb = {}, 0
+    for name, width in zip(TOTALS_FIELDS, totals_widths(pixel_width), strict=True):
+        fields[name] = (word >> lsb) & ((1 << width) - 1)
+        lsb += width
+    return fields
