@@ -90,6 +90,8 @@ module predstereo_sram_reader #(
       .if_zero(after(1'b0, m_axis_tvalid, m_axis_tlast, credits_q, issue_q || first, more_now, one_now, rst, busy_q)),
       .picked ({credits_next, issue_next, busy_next, issue_now})
   );
+  // Ahead, the pick's issue_now is this same register value: taking it from the registers keeps the
+  // SRAM enables off the tready path through the kept pick hierarchy.
   assign issue = (ISSUE_AHEAD != 0) ? (issue_q || first) : issue_now;
 
   // {a line lands, it is the frame's last}: a clock before the SRAM's rdata, then with it.
