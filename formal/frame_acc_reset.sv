@@ -17,7 +17,7 @@
 
 module frame_acc_reset_check #(
     parameter integer CLEARING   = 0,  // the module's forms: staged (speed profile) or clearing (area profile)
-    parameter integer SUMS_LATENCY = 0,  // 0 or 1: clocks from a line's side band to its sums
+    parameter integer SUMS_LATENCY = 0,  // clocks from a line's side band to its sums
     parameter integer PIXEL_WIDTH = 6,  // N's width
     parameter integer LINE_WIDTH  = 4,  // a line's channel sum
     parameter integer COUNT_WIDTH = 5   // a line's pixel count (the module's contract: up to 21)
@@ -102,16 +102,24 @@ module frame_acc_reset_check #(
   wire       side_valid, side_has, side_last;
   wire [COUNT_WIDTH-1:0] side_pixels;
   generate
-    if (SUMS_LATENCY == 1) begin : g_later
-      reg       valid_q = 1'b0, has_q = 1'b0, last_q = 1'b0;
-      reg [COUNT_WIDTH-1:0] pixels_q = {COUNT_WIDTH{1'b0}};
+    if (SUMS_LATENCY > 0) begin : g_later
+      reg [SUMS_LATENCY-1:0] valid_q = {SUMS_LATENCY{1'b0}}, has_q = {SUMS_LATENCY{1'b0}}, last_q = {SUMS_LATENCY{1'b0}};
+      reg [SUMS_LATENCY*COUNT_WIDTH-1:0] pixels_q = {SUMS_LATENCY*COUNT_WIDTH{1'b0}};
+      integer stage;
       always @(posedge clk) begin
-        valid_q  <= !rst && line_valid;
-        has_q    <= !rst && line_has_pixels;
-        last_q   <= line_last;
-        pixels_q <= line_pixels;
+        valid_q[0]                <= !rst && line_valid;
+        has_q[0]                  <= !rst && line_has_pixels;
+        last_q[0]                 <= line_last;
+        pixels_q[0 +: COUNT_WIDTH] <= line_pixels;
+        for (stage = 1; stage < SUMS_LATENCY; stage = stage + 1) begin
+          valid_q[stage]                          <= !rst && valid_q[stage-1];
+          has_q[stage]                            <= !rst && has_q[stage-1];
+          last_q[stage]                           <= last_q[stage-1];
+          pixels_q[stage*COUNT_WIDTH +: COUNT_WIDTH] <= pixels_q[(stage-1)*COUNT_WIDTH +: COUNT_WIDTH];
+        end
       end
-      assign {side_valid, side_has, side_last, side_pixels} = {valid_q, has_q, last_q, pixels_q};
+      assign {side_valid, side_has, side_last} = {valid_q[SUMS_LATENCY-1], has_q[SUMS_LATENCY-1], last_q[SUMS_LATENCY-1]};
+      assign side_pixels = pixels_q[(SUMS_LATENCY-1)*COUNT_WIDTH +: COUNT_WIDTH];
     end else begin : g_aligned
       assign {side_valid, side_has, side_last, side_pixels} = {line_valid, line_has_pixels, line_last, line_pixels};
     end

@@ -24,7 +24,7 @@ module predstereo_frame_acc #(
     input  wire                      line_has_pixels,   // line_valid and line_pixels != 0, a register upstream
     input  wire                      line_last,
     input  wire                      line_proto_error,
-    input  wire [COUNT_WIDTH-1:0]    line_pixels,       // 0 for a rejected line
+    input  wire [COUNT_WIDTH-1:0]    line_pixels,       // 0 for a rejected line; any value without a line
     // SUMS_LATENCY clocks after the line's side band:
     input  wire [LINE_WIDTH-1:0]     line_l_red,
     input  wire [LINE_WIDTH-1:0]     line_l_green,
@@ -53,10 +53,11 @@ module predstereo_frame_acc #(
     end
   endgenerate
 
-  // The count's decision leaves from a register when the side band can
-  // reach it a clock before the sums; the area profile's accumulators take
-  // the decision in the clock of their line.
-  localparam integer DECISION_LATENCY = (CLEARING == 0 && SUMS_LATENCY > 0) ? 1 : 0;
+  // The count decides up to two clocks before the sums arrive, as far as
+  // the side band can lead them, so that its carry chain and its decision
+  // end in registers; the area profile's accumulators take the decision
+  // in the clock of their line.
+  localparam integer DECISION_LATENCY = CLEARING != 0 ? 0 : SUMS_LATENCY < 2 ? SUMS_LATENCY : 2;
   localparam integer SIDE_WIDTH       = 4 + COUNT_WIDTH;  // {valid, has_pixels, last, proto_error, pixels}
 
   wire [SIDE_WIDTH-1:0]  count_side;

@@ -60,13 +60,14 @@ def expected(frame: list[Line], width: int) -> dict[str, int | bool]:
             "proto": any(line.proto for line in frame), "overflow": overflow}
 
 
-def drive_side(dut: object, line: Line | None, last: bool = False) -> None:
-    """The side band: SUMS_LATENCY clocks before the line's sums."""
+def drive_side(dut: object, line: Line | None, last: bool = False, idle_pixels: int = 0) -> None:
+    """The side band: SUMS_LATENCY clocks before the line's sums. Without a line the pixel count is
+    `idle_pixels`: the contract leaves it open then, and the datapath holds its last line's."""
     dut.line_valid.value = int(line is not None)
     dut.line_has_pixels.value = int(line is not None and line.pixels > 0)
     dut.line_last.value = int(last)
     dut.line_proto_error.value = int(line is not None and line.proto)
-    dut.line_pixels.value = line.pixels if line else 0
+    dut.line_pixels.value = line.pixels if line else idle_pixels
 
 
 def drive_sums(dut: object, line: Line | None) -> None:
@@ -127,7 +128,7 @@ async def frames_match(dut: object) -> None:
         if queue and not waiting and rng.random() < 0.85:
             chosen = queue.pop(0)
             waiting = chosen[1]
-        drive_side(dut, *chosen)
+        drive_side(dut, *chosen, idle_pixels=int(rng.integers(0, 22)))
         drive_sums(dut, sums_later.shift(chosen[0]))
         await FallingEdge(dut.clk)
     for index, (frame, got) in enumerate(zip(frames, snapshots, strict=True)):

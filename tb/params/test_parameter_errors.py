@@ -44,7 +44,7 @@ BAD = [
     ("predstereo_tree", "FEATURE_WIDTH", "30", "FEATURE_WIDTH_must_be_1_to_29"),
     ("predstereo_tree", "LEAF_WIDTH", "0", "LEAF_WIDTH_must_be_at_least_1"),
     ("predstereo_frame_acc", "SUMS_LATENCY", "17", "SUMS_LATENCY_must_be_0_to_16"),
-    ("predstereo_frame_count", "DECISION_LATENCY", "2", "DECISION_LATENCY_must_be_0_or_1"),
+    ("predstereo_frame_count", "DECISION_LATENCY", "3", "DECISION_LATENCY_must_be_0_to_2"),
     ("predstereo_frame_count", "PIXEL_WIDTH", "5", "PIXEL_WIDTH_must_exceed_COUNT_WIDTH"),
     ("predstereo_frame_sums", "CLEARING", "2", "CLEARING_must_be_0_or_1"),
     ("predstereo_frame_sums", "LINE_WIDTH", "33", "LINE_WIDTH_must_be_1_to_PIXEL_WIDTH_plus_8"),

@@ -80,7 +80,9 @@ PROOFS = (
     Proof("frame_acc_reset.staged", "accumulators, speed profile: after a reset in any clock every snapshot is the lines "
           "taken after it (BMC 14)", True),
     Proof("frame_acc_reset.staged_late", "the same with the sums a clock after the side band (the count decides a clock "
-          "ahead, as in the speed profile)", True),
+          "ahead)", True),
+    Proof("frame_acc_reset.staged_later", "the same with the sums two clocks after the side band (the count's carry and "
+          "decision in registers apart, as in the speed profile; BMC 16)", True),
     Proof("frame_acc_reset.clearing", "the same for the area profile's accumulators", True),
     Proof("frame_acc_reset.clearing_late", "the same with the sums a clock after the side band (the area profile's "
           "alignment)", True),

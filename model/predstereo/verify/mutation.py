@@ -59,7 +59,8 @@ TOP_RESET = "tb/top_reset/test_top_reset.py::test_top_reset[verilator-speed-stre
 # test_frame_acc[PIXEL_WIDTH-CLEARING-SUMS_LATENCY-simulator]
 ACCUMULATORS = ((*(f"tb/frame_acc/test_frame_acc.py::test_frame_acc[10-{form}-verilator]"
                    for form in ("0-1", "0-0", "1-0", "1-1", "0-5")), DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA),
-                ("frame_acc_reset.staged", "frame_acc_reset.staged_late", "frame_acc_reset.clearing",
+                ("frame_acc_reset.staged", "frame_acc_reset.staged_late", "frame_acc_reset.staged_later",
+                 "frame_acc_reset.clearing",
                  "frame_acc_reset.clearing_late", "top_latency.area", "top_latency.speed"))
 # The benches and proofs that read each RTL file, cheapest first.
 CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
