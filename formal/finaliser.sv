@@ -10,6 +10,7 @@
 // formal/finaliser_contract.v is this, as a module the end-to-end proof
 // (formal/top_latency.sby) reads in place of the real finaliser.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module finaliser_check #(
     parameter [63:0] SQUARER = "SERIAL"
@@ -19,14 +20,14 @@ module finaliser_check #(
     input wire [3*24+6*32-1:0] totals  // any frame's totals (N, sums, dark counts; packed as predstereo_frame_acc packs them)
 );
 
-  localparam integer RUN = `FINALISER_RUN;  // accepted start to done (model/predstereo/timing.py FINALISER_RUN)
+  localparam integer RUN = `PREDSTEREO_FINALISER_RUN;  // accepted start to done
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;
   wire rst = first;
 
   wire        busy, done;
-  wire [19:0] brightness_l, dark_share_l, brightness_r, dark_share_r;
+  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_share_l, brightness_r, dark_share_r;
 
   predstereo_finaliser #(
       .PIXEL_WIDTH(24),

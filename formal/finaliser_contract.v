@@ -8,6 +8,7 @@
 // unrolled 500 times; the substitution is sound because the proof of the
 // real one shows it meets this contract from any state.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                        // as the real module's
@@ -28,7 +29,7 @@ module predstereo_finaliser #(
     output wire [19:0]              dark_share_r
 );
 
-  localparam integer RUN = `FINALISER_RUN;  // accepted start to done, as formal/finaliser.sby proves
+  localparam integer RUN = `PREDSTEREO_FINALISER_RUN;  // accepted start to done, as formal/finaliser.sby proves
 
   // clocks_q: clocks since the run's start, 0 while idle.
   reg [8:0] clocks_q;

@@ -10,6 +10,7 @@
 // shows it. formal/predictor_contract.v is this, as a module the
 // end-to-end proof (formal/top_latency.sby) reads in its place.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predictor_check #(
     parameter [63:0] TREE = "PARALLEL"  // the tree under proof
@@ -17,15 +18,15 @@ module predictor_check #(
     input wire         clk,
     input wire         rst_in,          // a reset in any clock (the top's block reset)
     input wire         start,
-    input wire [79:0]  features,
-    input wire [712:0] sel_nodes,
+    input wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0] features,
+    input wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0] sel_nodes,
     input wire [31:0]  sel_leaves,
-    input wire [712:0] conf_nodes,
-    input wire [255:0] conf_leaves,
+    input wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0] conf_nodes,
+    input wire [`PREDSTEREO_CONF_LEAVES_BUS_WIDTH-1:0] conf_leaves,
     input wire [7:0]   conf_min
 );
 
-  localparam integer LATENCY = (TREE == "WALK") ? 15 : 20;  // start to valid (model/predstereo/timing.py predictor_clocks)
+  localparam integer LATENCY = (TREE == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL;  // start to valid
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;

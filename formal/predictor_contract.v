@@ -6,6 +6,7 @@
 // reads this in place of the real predictor (formal/top_latency.sby) also
 // proves that its caller keeps it.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_predictor #(
     parameter [63:0] TREE = "PARALLEL"  // as the real module's: it sets the latency
@@ -28,7 +29,7 @@ module predstereo_predictor #(
     output wire          low_conf
 );
 
-  localparam integer LATENCY = (TREE == "WALK") ? 15 : 20;  // start to valid, as formal/predictor.sby proves
+  localparam integer LATENCY = (TREE == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL;  // start to valid, as formal/predictor.sby proves
 
   // started_q[p]: a start p + 1 clocks ago.
   reg [LATENCY-1:0] started_q;

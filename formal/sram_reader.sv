@@ -16,6 +16,7 @@
 // The harness counts a frame's reads and beats; with probes of the reader's
 // counters (connected in formal/sram_reader.sby) the counts are inductive.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module sram_reader_check #(
     parameter integer READ_LATENCY = 1,  // the SRAM under the reader: 1 or 2
@@ -28,8 +29,8 @@ module sram_reader_check #(
     input wire [AW-1:0]         right_base,
     input wire [AW-1:0]         lines,
     input wire                  m_axis_tready,
-    input wire [511:0]          garbage_l,
-    input wire [511:0]          garbage_r
+    input wire [`PREDSTEREO_LINE_BYTES*8-1:0] garbage_l,
+    input wire [`PREDSTEREO_LINE_BYTES*8-1:0] garbage_r
 );
 
   localparam integer AW = 4;  // 16 lines: every length and the wrap within reach

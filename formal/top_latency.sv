@@ -14,19 +14,23 @@
 // makes the property inductive in a few clocks instead of the ~480 a
 // frame can take.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module top_latency_check #(
     parameter [63:0]  PROFILE          = "SPEED",  // the build profile under proof
     // Clocks from a last beat's handshake to its line at the accumulators'
     // gate: beat and line registers, the registered adder-tree levels, the
     // count and gate stages in SPEED; the one tree level in AREA.
-    parameter integer FRONT_CLOCKS     = 9,
-    parameter integer PREDICTOR_CLOCKS = 20,       // the profile's tree, start to valid: 20 parallel, 15 walk
-    parameter integer BOUND            = 480       // clocks from the last beat's handshake to result_valid, at most
+    parameter integer FRONT_CLOCKS     = (PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA : `PREDSTEREO_FRONT_CLOCKS_SPEED,
+    // The profile's tree, start to valid.
+    parameter integer PREDICTOR_CLOCKS = (`PREDSTEREO_TREE(PROFILE) == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK
+                                                                              : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL,
+    // Clocks from the last beat's handshake to result_valid, at most.
+    parameter integer BOUND            = (PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA : `PREDSTEREO_LATENCY_BOUND_SPEED
 ) (
     input wire          clk,
     input wire          rst_in,
-    input wire [1023:0] s_axis_tdata,
+    input wire [`PREDSTEREO_BEAT_WIDTH-1:0] s_axis_tdata,
     input wire          s_axis_tvalid,
     input wire          s_axis_tlast,
     input wire          psel,
@@ -36,7 +40,7 @@ module top_latency_check #(
     input wire [31:0]   pwdata
 );
 
-  localparam integer RUN   = `FINALISER_RUN;  // the finaliser contract's run
+  localparam integer RUN   = `PREDSTEREO_FINALISER_RUN;  // the finaliser contract's run
   localparam integer SLOTS = 5;               // frames the monitor can track; the design holds at most 4
   localparam integer AGE_WIDTH = 10;          // ages saturate at 1023, above any bound checked
 
@@ -160,7 +164,7 @@ module top_latency_check #(
   // frame waits at the gate only for the run ahead of it: it reached the
   // gate no earlier than that run's handover. After its own handover every
   // clock moves it one place on.
-  localparam integer WAIT_IDLE = 3;                          // clocks a finished frame can wait on an idle finaliser
+  localparam integer WAIT_IDLE = `PREDSTEREO_WAIT_IDLE;                          // clocks a finished frame can wait on an idle finaliser
   localparam integer START_MAX = FRONT_CLOCKS + RUN + WAIT_IDLE + 2;  // oldest a frame can be when its run starts
   localparam integer ANSWER_MAX = START_MAX + RUN + PREDICTOR_CLOCKS + 2;  // oldest at result_valid
   function [AGE_WIDTH-1:0] age_of(input [2:0] slot);

@@ -14,36 +14,40 @@
 // the trees work on the beat as it is taken, and TREE_PIPE's registers
 // (at least one level) are the only stage before accumulators that clear.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_datapath #(
     parameter [63:0]  SQUARER     = "SERIAL",                  // squarer: "SERIAL" (default: smallest, fastest), "MUL" or "LUT" (product table)
     parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
     parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
     parameter [63:0]  PROFILE     = "SPEED",                   // "SPEED": registered beat and line stages, staged accumulators; "AREA": neither
-    parameter [15:0]  TREE_PIPE   = (PROFILE == "AREA") ? 16'h0020 : 16'h003E  // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
+    parameter [15:0]  TREE_PIPE   = `PREDSTEREO_TREE_PIPE(PROFILE)  // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
 ) (
     input  wire                    clk,
     input  wire                    rst,
-    input  wire [1023:0]           s_axis_tdata,
+    input  wire [`PREDSTEREO_BEAT_WIDTH-1:0] s_axis_tdata,
     input  wire                    s_axis_tvalid,
     output wire                    s_axis_tready,
     input  wire                    s_axis_tlast,
     output wire                    busy,
     output wire                    feat_valid,
-    output wire [19:0]             feat_brightness_l,
-    output wire [19:0]             feat_dark_l,
-    output wire [19:0]             feat_brightness_r,
-    output wire [19:0]             feat_dark_r,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_brightness_l,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_dark_l,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_brightness_r,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_dark_r,
     output wire [PIXEL_WIDTH-1:0]  feat_pixels,
     output wire                    feat_proto_error,
     output wire                    feat_overflow
 );
 
-  localparam integer PIXELS_PER_LINE = 21;
+  localparam integer PIXELS_PER_LINE = `PREDSTEREO_PIXELS_PER_LINE;
   localparam integer DATA_BITS       = 3 * PIXELS_PER_LINE * 8;
   localparam integer SUM_WIDTH       = 8 + $clog2(PIXELS_PER_LINE);
   localparam integer COUNT_WIDTH     = 1 + $clog2(PIXELS_PER_LINE);
+  localparam integer STATUS_COUNT_WIDTH = `PREDSTEREO_STATUS_COUNT_WIDTH;  // a line's count as its status byte gives it
 
+  // Constant functions run only while elaborating: no line points to cover.
+  /* verilator coverage_off */
   function integer pipe_depth(input [15:0] mask, input integer levels);
     integer level;
     begin
@@ -51,9 +55,10 @@ module predstereo_datapath #(
       for (level = 0; level <= levels; level = level + 1) pipe_depth = pipe_depth + mask[level];
     end
   endfunction
+  /* verilator coverage_on */
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
 
-  localparam integer STAGED = (PROFILE == "AREA") ? 0 : 1;  // input and line registers, and staged accumulators
+  localparam integer STAGED = `PREDSTEREO_STAGED(PROFILE);  // input and line registers, and staged accumulators
 
   generate
     if (PROFILE != "SPEED" && PROFILE != "AREA") begin : g_bad_profile
@@ -75,7 +80,7 @@ module predstereo_datapath #(
 
   localparam integer MASK_COPIES = 3;  // slot masks per image, one per channel
 
-  wire [4:0]                             line_pixels;
+  wire [STATUS_COUNT_WIDTH-1:0]          line_pixels;
   wire [MASK_COPIES*PIXELS_PER_LINE-1:0] slot_valid_l, slot_valid_r;
   wire                                   line_proto_error, line_last, line_valid;
   wire [DATA_BITS-1:0]                   line_left, line_right;
@@ -139,7 +144,7 @@ module predstereo_datapath #(
   // Whether a line adds pixels, decided here and carried beside the
   // count: at the accumulators it would be two LUT levels after their
   // carry chain.
-  wire line_has_pixels = line_valid && (line_pixels != 5'd0);
+  wire line_has_pixels = line_valid && (line_pixels != {STATUS_COUNT_WIDTH{1'b0}});
 
   // --------------------------------------------------------- accumulators
   wire                   finaliser_busy;

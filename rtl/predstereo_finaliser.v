@@ -10,6 +10,7 @@
 // division starts, one division, one squarer latency and one weighting
 // whatever the frame size.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                         // width of N
@@ -24,10 +25,10 @@ module predstereo_finaliser #(
     input  wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] totals,
     output wire                     busy,
     output wire                     done,
-    output wire [19:0]              brightness_l,
-    output wire [19:0]              dark_share_l,
-    output wire [19:0]              brightness_r,
-    output wire [19:0]              dark_share_r
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] dark_share_l,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_r,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] dark_share_r
 );
 
   localparam integer SUM_WIDTH = PIXEL_WIDTH + 8;
@@ -35,14 +36,14 @@ module predstereo_finaliser #(
   wire [SUM_WIDTH-1:0]   sum_l_red, sum_l_green, sum_l_blue, sum_r_red, sum_r_green, sum_r_blue;
   assign {dark_r, sum_r_blue, sum_r_green, sum_r_red, dark_l, sum_l_blue, sum_l_green, sum_l_red, pixels} = totals;
 
-  localparam integer QUOTIENT_WIDTH = 20;
+  localparam integer QUOTIENT_WIDTH = `PREDSTEREO_FEATURE_WIDTH;
   localparam integer DIVIDEND_WIDTH = PIXEL_WIDTH + QUOTIENT_WIDTH;
 
   reg        running_q;
   reg  [2:0] step_q;       // division whose quotient comes next: bit 2 image (0 left), bits 1:0 0 = K, 1..3 = R, G, B
   reg        done_q;
   reg        no_pixels_q;
-  reg  [19:0] brightness_l_q, dark_share_l_q, brightness_r_q, dark_share_r_q;
+  reg  [QUOTIENT_WIDTH-1:0] brightness_l_q, dark_share_l_q, brightness_r_q, dark_share_r_q;
 
   localparam integer START_GAP = QUOTIENT_WIDTH + 1;  // clocks from one division's start to the next
 
@@ -154,7 +155,7 @@ module predstereo_finaliser #(
   );
 
   wire        wt_done;
-  wire [19:0] weighted_scaled;  // B = floor(weighted sum / 2^20)
+  wire [QUOTIENT_WIDTH-1:0] weighted_scaled;  // B = floor(weighted sum / 2^20)
   predstereo_weight u_weight (
       .clk    (clk),
       .rst    (rst),

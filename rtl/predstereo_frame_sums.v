@@ -67,6 +67,8 @@ module predstereo_frame_sums #(
   function [PIXEL_WIDTH-1:0] widen_count(input [COUNT_WIDTH-1:0] value);
     widen_count = {{(PIXEL_WIDTH-COUNT_WIDTH){1'b0}}, value};
   endfunction
+  // Constant functions run only while elaborating: no line points to cover.
+  /* verilator coverage_off */
   function integer field_lsb(input integer f);
     field_lsb = (f == 0) ? 0 :
                 (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
@@ -75,6 +77,7 @@ module predstereo_frame_sums #(
   function integer field_width(input integer f);
     field_width = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
   endfunction
+  /* verilator coverage_on */
 
   // The line in the totals' field layout (its constant-zero upper bits cost no flops).
   wire [TOTAL_WIDTH-1:0] line_in = {

@@ -51,12 +51,15 @@ module predstereo_line_decode #(
 
   // Range tests on a 5-bit count as constant lookups: Yosys would build a
   // carry chain for `<=`, and these are single 5-input LUT functions.
+  // Constant functions run only while elaborating: no line points to cover.
+  /* verilator coverage_off */
   function [31:0] count_mask(input integer low, input integer high);
     integer v;
     begin
       for (v = 0; v < 32; v = v + 1) count_mask[v] = (v >= low) && (v <= high);
     end
   endfunction
+  /* verilator coverage_on */
   localparam [31:0] IN_RANGE = count_mask(1, PIXELS_PER_LINE);
 
   wire [4:0] count_d    = count_l;

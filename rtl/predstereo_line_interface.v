@@ -19,6 +19,7 @@
 // bytes wait beside them); STAGED = 0 (area profile) decodes the beat as it
 // is taken.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_line_interface #(
     parameter integer PIXELS_PER_LINE = 21,  // pixel slots per 64-byte line (SPEC 2)
@@ -28,7 +29,7 @@ module predstereo_line_interface #(
     input  wire                                   clk,
     input  wire                                   rst,
     // Pixel stream (SPEC section 2)
-    input  wire [1023:0]                          s_axis_tdata,
+    input  wire [`PREDSTEREO_BEAT_WIDTH-1:0]      s_axis_tdata,
     input  wire                                   s_axis_tvalid,
     output wire                                   s_axis_tready,
     input  wire                                   s_axis_tlast,
@@ -91,7 +92,7 @@ module predstereo_line_interface #(
   // ---------------------------------------------------------------- beat
   // The data register takes every clock: beat_valid says whether it holds
   // a beat, and an enable would fan one handshake out to 1024 flops.
-  wire [1023:0] beat_data;
+  wire [`PREDSTEREO_BEAT_WIDTH-1:0] beat_data;
   wire          beat_valid, beat_last;
   predstereo_delay #(
       .WIDTH(1024),

@@ -17,6 +17,7 @@
 //      taken in s + 7, where pass 2 starts and reads depth d of the
 //      confidence bank in s + 8 + d and its leaf in s + 13; valid in s + 15.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_predictor #(
     parameter [63:0] TREE = "PARALLEL"  // "PARALLEL" (pipelined, the speed profile) or "WALK" (one comparator, the area profile)
@@ -24,16 +25,16 @@ module predstereo_predictor #(
     input  wire          clk,
     input  wire          rst,
     input  wire          start,        // features valid; they hold at least 11 clocks
-    input  wire [79:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
-    input  wire [712:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
-    input  wire [31:0]   sel_leaves,   // 32 labels
-    input  wire [712:0]  conf_nodes,
-    input  wire [255:0]  conf_leaves,  // 32 x confidence[7:0]
-    input  wire [7:0]    conf_min,
+    input  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
+    input  wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
+    input  wire [`PREDSTEREO_TREE_LEAVES-1:0] sel_leaves,   // 32 labels
+    input  wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  conf_nodes,
+    input  wire [`PREDSTEREO_CONF_LEAVES_BUS_WIDTH-1:0]  conf_leaves,  // 32 x confidence[7:0]
+    input  wire [`PREDSTEREO_CONF_WIDTH-1:0] conf_min,
     output wire          busy,
     output wire          valid,
     output wire          label,
-    output wire [7:0]    confidence,
+    output wire [`PREDSTEREO_CONF_WIDTH-1:0] confidence,
     output wire          low_conf
 );
 
@@ -44,7 +45,18 @@ module predstereo_predictor #(
   reg       low_conf_q;
   reg       busy_q;
 
-  wire [255:0] sel_leaves_wide;
+  // Constant functions run only while elaborating: no line points to cover.
+  /* verilator coverage_off */
+  function integer ones(input [4:0] mask);
+    integer b;
+    begin
+      ones = 0;
+      for (b = 0; b < 5; b = b + 1) ones = ones + mask[b];
+    end
+  endfunction
+  /* verilator coverage_on */
+
+  wire [`PREDSTEREO_CONF_LEAVES_BUS_WIDTH-1:0] sel_leaves_wide;
   genvar j;
   generate
     for (j = 0; j < 32; j = j + 1) begin : g_widen
@@ -112,8 +124,11 @@ module predstereo_predictor #(
         end
       end
     end else begin : g_parallel
-      // Tree load to result: load register, stage 1 capture ... stage 9 output.
-      localparam integer PASS_CLOCKS = 10;
+      // Tree load to result: the load register, then the tree's stages
+      // (the copies, the operand and comparator stages, each registered
+      // multiplexer level).
+      localparam [15:0]  PIPE_MASK   = `PREDSTEREO_DECISION_PIPE;
+      localparam integer PASS_CLOCKS = 1 + 4 + ones(PIPE_MASK[4:0]);
       localparam integer LAST_PHASE  = 2 * PASS_CLOCKS - 2;
 
       // phase_q[p] is high p + 1 clocks after `start`. Pass 2 loads a clock
@@ -137,8 +152,9 @@ module predstereo_predictor #(
       wire [7:0] leaf_value;
 
       predstereo_tree #(
-          .FEATURE_WIDTH(20),
-          .LEAF_WIDTH   (8)
+          .FEATURE_WIDTH(`PREDSTEREO_FEATURE_WIDTH),
+          .LEAF_WIDTH   (`PREDSTEREO_CONF_WIDTH),
+          .PIPE_MASK    (PIPE_MASK)
       ) u_tree (
           .clk       (clk),
           .load      (start || conf_load),

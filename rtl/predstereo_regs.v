@@ -7,6 +7,7 @@
 // (CTRL, CONF_MIN, both trees), so a host can recover the stream without
 // reprogramming.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_regs #(
     parameter [31:0] VERSION          = 32'h0001_0000,             // {major, minor, patch[15:0]}: 0.1.0
@@ -21,31 +22,31 @@ module predstereo_regs #(
     input  wire          psel,
     input  wire          penable,
     input  wire          pwrite,
-    input  wire [11:0]   paddr,
-    input  wire [31:0]   pwdata,
-    output reg  [31:0]   prdata,
+    input  wire [`PREDSTEREO_APB_ADDR_WIDTH-1:0]   paddr,
+    input  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] pwdata,
+    output reg  [`PREDSTEREO_APB_DATA_WIDTH-1:0] prdata,
     output wire          pready,
     output wire          pslverr,
     // Results of the block
     input  wire          result_valid,
     input  wire          result_label,
-    input  wire [7:0]    result_conf,
+    input  wire [`PREDSTEREO_CONF_WIDTH-1:0] result_conf,
     input  wire          result_low_conf,
     input  wire          result_proto_error,
     input  wire          result_overflow,
-    input  wire [23:0]   result_pixels,
-    input  wire [79:0]   result_features,
+    input  wire [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] result_pixels,
+    input  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0]   result_features,
     input  wire          busy,
     // Configuration
     output wire          enable_next,      // CTRL.enable of the next clock (the top's stream gating is a register)
     output wire          irq,
     output wire          soft_reset,
     output wire          soft_reset_next,  // soft_reset of the next clock
-    output wire [7:0]    conf_min,
-    output wire [712:0]  sel_nodes,
-    output wire [31:0]   sel_leaves,
-    output wire [712:0]  conf_nodes,
-    output wire [255:0]  conf_leaves
+    output wire [`PREDSTEREO_CONF_WIDTH-1:0] conf_min,
+    output wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  sel_nodes,
+    output wire [`PREDSTEREO_TREE_LEAVES-1:0] sel_leaves,
+    output wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  conf_nodes,
+    output wire [`PREDSTEREO_CONF_LEAVES_BUS_WIDTH-1:0]  conf_leaves
 );
 
   localparam [31:0] ID = 32'h5053_5452;  // "PSTR"
@@ -97,8 +98,8 @@ module predstereo_regs #(
   reg [7:0]  conf_min_q;
   reg [31:0] frame_count_q;
   reg [17:0] result_q;
-  reg [23:0] pixels_q;
-  reg [79:0] features_q;
+  reg [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] pixels_q;
+  reg [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0] features_q;
 
   // ------------------------------------------------------------ decoding
   wire       access  = psel && penable;

@@ -10,6 +10,7 @@
 // read may go out in a clock that hands one on, and the FIFO is a BYPASS.
 // `start` while busy is ignored and shown on `start_ignored`.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_sram_reader #(
     parameter integer ADDR_WIDTH    = 20,  // line address bits: 20 holds the largest legal frame (2^24 - 1 pixels, 798,916 lines)
@@ -27,17 +28,17 @@ module predstereo_sram_reader #(
     output wire                  start_ignored,
     output wire                  sram_l_en,
     output wire [ADDR_WIDTH-1:0] sram_l_addr,
-    input  wire [511:0]          sram_l_rdata,
+    input  wire [`PREDSTEREO_LINE_BYTES*8-1:0] sram_l_rdata,
     output wire                  sram_r_en,
     output wire [ADDR_WIDTH-1:0] sram_r_addr,
-    input  wire [511:0]          sram_r_rdata,
-    output wire [1023:0]         m_axis_tdata,
+    input  wire [`PREDSTEREO_LINE_BYTES*8-1:0] sram_r_rdata,
+    output wire [`PREDSTEREO_BEAT_WIDTH-1:0]   m_axis_tdata,
     output wire                  m_axis_tvalid,
     input  wire                  m_axis_tready,
     output wire                  m_axis_tlast
 );
 
-  localparam integer HALF  = 512;  // bits of one image's line (SPEC 2), as the ports have it
+  localparam integer HALF  = `PREDSTEREO_LINE_BYTES * 8;  // bits of one image's line (SPEC 2), as the ports have it
   localparam integer SIDE  = 17;   // {tlast, both status bytes}: what a sink decodes as it arrives
   localparam integer DEPTH = (ISSUE_AHEAD != 0) ? READ_LATENCY + 2 : READ_LATENCY;  // + the beat on the output and the clock the issue runs ahead
   localparam integer CREDIT_BITS = $clog2(DEPTH + 1);

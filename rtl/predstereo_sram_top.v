@@ -10,6 +10,7 @@
 // registers and the new CTRL/STATUS bits come from predstereo_sram_regs on
 // the same APB bus, whose read data is ORed in.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_sram_top #(
     parameter integer ADDR_WIDTH       = 20,                         // SRAM line address bits (20 holds the largest legal frame)
@@ -17,9 +18,9 @@ module predstereo_sram_top #(
     parameter [63:0]  PROFILE          = "SPEED",                    // predstereo_top's build profile: "SPEED" or "AREA"
     parameter [63:0]  SQUARER          = "SERIAL",                   // "SERIAL", "MUL" or "LUT"
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
-    parameter [15:0]  TREE_PIPE        = (PROFILE == "AREA") ? 16'h0020 : 16'h003E,  // adder-tree levels to register
-    parameter [63:0]  TREE             = (PROFILE == "AREA") ? "WALK" : "PARALLEL",  // "WALK" or "PARALLEL"
-    parameter integer ISSUE_AHEAD      = (PROFILE == "AREA") ? 0 : 1,  // the reader's form: 1 ring, beats from registers (FPGA), 0 bypass, fewer entries (ASIC)
+    parameter [15:0]  TREE_PIPE        = `PREDSTEREO_TREE_PIPE(PROFILE),  // adder-tree levels to register
+    parameter [63:0]  TREE             = `PREDSTEREO_TREE(PROFILE),  // "WALK" or "PARALLEL"
+    parameter integer ISSUE_AHEAD      = `PREDSTEREO_ISSUE_AHEAD(PROFILE),  // the reader's form: 1 ring, beats from registers (FPGA), 0 bypass, fewer entries (ASIC)
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
@@ -30,10 +31,10 @@ module predstereo_sram_top #(
     // The SRAM's two read ports (SPEC section 7)
     output wire                  sram_l_en,
     output wire [ADDR_WIDTH-1:0] sram_l_addr,
-    input  wire [511:0]          sram_l_rdata,
+    input  wire [`PREDSTEREO_LINE_BYTES*8-1:0]          sram_l_rdata,
     output wire                  sram_r_en,
     output wire [ADDR_WIDTH-1:0] sram_r_addr,
-    input  wire [511:0]          sram_r_rdata,
+    input  wire [`PREDSTEREO_LINE_BYTES*8-1:0]          sram_r_rdata,
     // Frame start without the bus, and the reader's busy (STATUS bit 4)
     input  wire                  frame_start,
     output wire                  frame_busy,
@@ -41,15 +42,15 @@ module predstereo_sram_top #(
     input  wire                  psel,
     input  wire                  penable,
     input  wire                  pwrite,
-    input  wire [11:0]           paddr,
-    input  wire [31:0]           pwdata,
-    output wire [31:0]           prdata,
+    input  wire [`PREDSTEREO_APB_ADDR_WIDTH-1:0]           paddr,
+    input  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] pwdata,
+    output wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] prdata,
     output wire                  pready,
     output wire                  pslverr,
     // Result (SPEC section 6)
     output wire                  result_valid,
     output wire                  result_label,
-    output wire [7:0]            result_conf,
+    output wire [`PREDSTEREO_CONF_WIDTH-1:0] result_conf,
     output wire                  result_low_conf,
     output wire                  result_error,
     output wire                  irq
@@ -57,11 +58,11 @@ module predstereo_sram_top #(
 
   wire                  reg_start, start_ignored, reader_busy;
   wire [ADDR_WIDTH-1:0] left_base, right_base, lines;
-  wire [31:0]           top_prdata, sram_prdata;
+  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] top_prdata, sram_prdata;
   wire                  top_pslverr, sram_owns;
 
   // The beats between the reader and the predictor.
-  wire [1023:0] beat_tdata;
+  wire [`PREDSTEREO_BEAT_WIDTH-1:0] beat_tdata;
   wire          beat_tvalid, beat_tready, beat_tlast;
 
   predstereo_sram_regs #(

@@ -13,13 +13,14 @@
 // the function needs and walks the tree with one comparator. Both give the
 // golden model's results; only their latencies differ.
 `default_nettype none
+`include "predstereo_defs.vh"
 
 module predstereo_top #(
     parameter [63:0]  PROFILE          = "SPEED",                    // "SPEED" (FPGA: 200 MHz on an ECP5-85F) or "AREA" (ASIC: smallest)
     parameter [63:0]  SQUARER          = "SERIAL",                   // "SERIAL" (default: smallest and fastest), "MUL" or "LUT"
     parameter         ROM_FILE         = "rtl/init/product8x8.mem",  // product table for SQUARER "LUT"
-    parameter [15:0]  TREE_PIPE        = (PROFILE == "AREA") ? 16'h0020 : 16'h003E,  // adder-tree levels to register (default: the sums in AREA, every sum level in SPEED)
-    parameter [63:0]  TREE             = (PROFILE == "AREA") ? "WALK" : "PARALLEL",  // decision tree: "WALK" (one comparator) or "PARALLEL" (the paper's 31, pipelined)
+    parameter [15:0]  TREE_PIPE        = `PREDSTEREO_TREE_PIPE(PROFILE),  // adder-tree levels to register (default: the sums in AREA, every sum level in SPEED)
+    parameter [63:0]  TREE             = `PREDSTEREO_TREE(PROFILE),  // decision tree: "WALK" (one comparator) or "PARALLEL" (the paper's 31, pipelined)
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
@@ -28,7 +29,7 @@ module predstereo_top #(
     input  wire          clk,
     input  wire          rst,
     // Pixel stream (SPEC section 2)
-    input  wire [1023:0] s_axis_tdata,
+    input  wire [`PREDSTEREO_BEAT_WIDTH-1:0] s_axis_tdata,
     input  wire          s_axis_tvalid,
     output wire          s_axis_tready,
     input  wire          s_axis_tlast,
@@ -36,25 +37,25 @@ module predstereo_top #(
     input  wire          psel,
     input  wire          penable,
     input  wire          pwrite,
-    input  wire [11:0]   paddr,
-    input  wire [31:0]   pwdata,
-    output wire [31:0]   prdata,
+    input  wire [`PREDSTEREO_APB_ADDR_WIDTH-1:0]   paddr,
+    input  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] pwdata,
+    output wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] prdata,
     output wire          pready,
     output wire          pslverr,
     // Result (SPEC section 6)
     output wire          result_valid,
     output wire          result_label,
-    output wire [7:0]    result_conf,
+    output wire [`PREDSTEREO_CONF_WIDTH-1:0] result_conf,
     output wire          result_low_conf,
     output wire          result_error,
     output wire          irq
 );
 
   wire        soft_reset;
-  wire [7:0]  conf_min;
-  wire [712:0] sel_nodes, conf_nodes;
-  wire [31:0]  sel_leaves;
-  wire [255:0] conf_leaves;
+  wire [`PREDSTEREO_CONF_WIDTH-1:0] conf_min;
+  wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0] sel_nodes, conf_nodes;
+  wire [`PREDSTEREO_TREE_LEAVES-1:0] sel_leaves;
+  wire [`PREDSTEREO_CONF_LEAVES_BUS_WIDTH-1:0] conf_leaves;
   // rst or a soft reset, registered once: it fans out to every flop of the
   // datapath and the predictor, and a gate in front would not fit a clock.
   // The block is therefore held one clock past rst and past a soft reset;
@@ -106,8 +107,8 @@ module predstereo_top #(
 
   // ------------------------------------------------------------ features
   wire        feat_valid, dp_busy, proto_error, overflow;
-  wire [19:0] brightness_l, dark_l, brightness_r, dark_r;
-  wire [23:0] pixels;
+  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_l, brightness_r, dark_r;
+  wire [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] pixels;
 
   predstereo_datapath #(
       .PROFILE    (PROFILE),
@@ -134,9 +135,9 @@ module predstereo_top #(
   );
 
   // ----------------------------------------------------------- predictor
-  wire [79:0] features = {dark_r, brightness_r, dark_l, brightness_l};
+  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0] features = {dark_r, brightness_r, dark_l, brightness_l};
   wire        pred_busy, pred_valid, label, low_conf;
-  wire [7:0]  confidence;
+  wire [`PREDSTEREO_CONF_WIDTH-1:0] confidence;
 
   predstereo_predictor #(
       .TREE(TREE)

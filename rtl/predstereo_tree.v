@@ -4,18 +4,20 @@
 // one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and
 // 2i+2); go left when x[feature] <= threshold. Features 5..7 read as 0.
 //
-// It holds two banks and runs one pass on either, as a 9-stage pipeline
-// (the speed profile's tree; docs/TIMING.md lists the stages and why):
-// a feature vector presented in clock c (one a clock if wanted) comes out
-// in clock c + 9, together with the label presented in c + 1. A pass
+// It holds two banks and runs one pass on either, as a pipeline of
+// LATENCY = 4 + (levels PIPE_MASK registers) stages, 9 by default (the
+// speed profile's tree; docs/TIMING.md lists the stages and why): a
+// feature vector presented in clock c (one a clock if wanted) comes out in
+// clock c + LATENCY, together with the label presented in c + 1. A pass
 // started by `load` in clock c captures the bank at the end of c + 1,
 // reads its features in c + 1 and its label in c + 2, and has its result
-// in c + 10. The captured bank holds until the next load.
+// in c + LATENCY + 1. The captured bank holds until the next load.
 `default_nettype none
 
 module predstereo_tree #(
     parameter integer FEATURE_WIDTH = 20,  // width of features 0..3 and of a threshold
-    parameter integer LEAF_WIDTH    = 8    // width of a leaf value
+    parameter integer LEAF_WIDTH    = 8,   // width of a leaf value
+    parameter [15:0]  PIPE_MASK     = 16'h001F  // bit d set: register the multiplexer level that picks depth d's subtrees (0 = the root)
 ) (
     input  wire                             clk,
     input  wire                             load,        // capture, in the next clock, the bank `bank` selects
@@ -37,6 +39,10 @@ module predstereo_tree #(
     end
     if (LEAF_WIDTH < 1) begin : g_bad_1
       predstereo_parameter_error_LEAF_WIDTH_must_be_at_least_1 u_error ();
+    end
+    if ((PIPE_MASK >> 5) != 16'h0000) begin : g_bad_2
+      // The tree has five multiplexer levels, depths 0 to 4.
+      predstereo_parameter_error_PIPE_MASK_must_name_levels_0_to_4 u_error ();
     end
   endgenerate
 
@@ -140,11 +146,11 @@ module predstereo_tree #(
     end
   endgenerate
 
-  // -------------------------------- stages 5 to 9: one tree depth each
+  // ------------------------- stages 5 to 9: one tree depth each, by PIPE_MASK
   // Level d holds the 2^d subtrees rooted at depth d: the leaf value and the
   // leaf slot each picks, plus the comparator results of the nodes above,
   // carried along. One 2:1 multiplexer level a clock keeps every path to a
-  // single LUT after a short route.
+  // single LUT after a short route; a level PIPE_MASK leaves out is a wire.
   genvar depth;
   generate
     for (depth = 5; depth >= 0; depth = depth - 1) begin : g_level
@@ -164,29 +170,38 @@ module predstereo_tree #(
         end
       end else begin : g_muxes
         localparam integer BELOW = 2 * COUNT - 1;  // nodes above depth d + 1
-        wire [BELOW-1:0] right_in = g_level[depth+1].upper_right;
-        reg  [COUNT*LEAF_WIDTH-1:0] value_q;
-        reg  [COUNT*5-1:0]          index_q;
-        integer n;
-        always @(posedge clk) begin
-          for (n = 0; n < COUNT; n = n + 1) begin
-            // Node slot of subtree n at this depth: 2^depth - 1 + n.
-            if (right_in[COUNT-1+n]) begin
-              value_q[n*LEAF_WIDTH +: LEAF_WIDTH] <= g_level[depth+1].value[(2*n+1)*LEAF_WIDTH +: LEAF_WIDTH];
-              index_q[n*5 +: 5]                   <= g_level[depth+1].index[(2*n+1)*5 +: 5];
-            end else begin
-              value_q[n*LEAF_WIDTH +: LEAF_WIDTH] <= g_level[depth+1].value[(2*n)*LEAF_WIDTH +: LEAF_WIDTH];
-              index_q[n*5 +: 5]                   <= g_level[depth+1].index[(2*n)*5 +: 5];
-            end
-          end
+        // Below the root the comparator results of the nodes above travel
+        // with the subtrees; the root's placeholder stays out of the stage.
+        localparam integer CARRIED = (depth > 0) ? ABOVE : 0;
+        localparam integer STAGE_WIDTH = COUNT * (LEAF_WIDTH + 5) + CARRIED;
+        wire [BELOW-1:0]            right_in = g_level[depth+1].upper_right;
+        wire [COUNT*LEAF_WIDTH-1:0] picked_value;
+        wire [COUNT*5-1:0]          picked_index;
+        for (i = 0; i < COUNT; i = i + 1) begin : g_pick
+          // Node slot of subtree i at this depth: 2^depth - 1 + i.
+          wire right = right_in[COUNT-1+i];
+          assign picked_value[i*LEAF_WIDTH +: LEAF_WIDTH] = right ? g_level[depth+1].value[(2*i+1)*LEAF_WIDTH +: LEAF_WIDTH]
+                                                                  : g_level[depth+1].value[(2*i)*LEAF_WIDTH +: LEAF_WIDTH];
+          assign picked_index[i*5 +: 5] = right ? g_level[depth+1].index[(2*i+1)*5 +: 5]
+                                                : g_level[depth+1].index[(2*i)*5 +: 5];
         end
-        assign value = value_q;
-        assign index = index_q;
+        wire [STAGE_WIDTH-1:0] stage_in, stage_out;
+        predstereo_delay #(
+            .WIDTH(STAGE_WIDTH),
+            .DEPTH(PIPE_MASK[depth] ? 1 : 0)
+        ) u_stage (
+            .clk     (clk),
+            .rst     (1'b0),  // a pass's values are whole when they leave: nothing to clear
+            .in_bits (stage_in),
+            .out_bits(stage_out)
+        );
+        assign value = stage_out[0 +: COUNT*LEAF_WIDTH];
+        assign index = stage_out[COUNT*LEAF_WIDTH +: COUNT*5];
         if (depth > 0) begin : g_carry
-          reg [ABOVE-1:0] upper_right_q;
-          always @(posedge clk) upper_right_q <= right_in[ABOVE-1:0];
-          assign upper_right = upper_right_q;
+          assign stage_in    = {right_in[ABOVE-1:0], picked_index, picked_value};
+          assign upper_right = stage_out[STAGE_WIDTH-1 -: ABOVE];
         end else begin : g_root
+          assign stage_in    = {picked_index, picked_value};
           assign upper_right = 1'b0;
         end
       end

@@ -18,8 +18,18 @@ from dataclasses import dataclass
 from .builds import PROFILES
 
 TREE_DEPTH = 5  # SPEC section 4
-# rtl/predstereo_predictor.v, TREE "PARALLEL": PASS_CLOCKS, tree load to result.
-PARALLEL_PASS_CLOCKS = 10
+# rtl/predstereo_tree.v's PIPE_MASK in the predictor: which of the parallel tree's five multiplexer
+# levels are registered (bit d: the level that picks depth d's subtrees).
+DECISION_PIPE = 0x1F
+
+
+def decision_tree_latency(pipe_mask: int = DECISION_PIPE) -> int:
+    """rtl/predstereo_tree.v: features in to leaf out, the copies and operand stages and each registered level."""
+    return 4 + bin(pipe_mask & 0x1F).count("1")
+
+
+# rtl/predstereo_predictor.v, TREE "PARALLEL": PASS_CLOCKS, tree load to result (the load register first).
+PARALLEL_PASS_CLOCKS = 1 + decision_tree_latency()
 # rtl/predstereo_tree_walk.v: start to done, one clock a depth, a leaf clock and done.
 WALK_PASS_CLOCKS = TREE_DEPTH + 2
 # The top registers the predictor's valid once more (valid_q in rtl/predstereo_top.v).

@@ -9,8 +9,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from predstereo.paths import rtl_sources
-from predstereo.perf.synth import prepare, yowasp_tool
+from predstereo.paths import rtl_include_dir, rtl_sources
+from predstereo.perf.synth import READ_RTL, prepare, yowasp_tool
 from predstereo.toolcheck import missing_synth
 
 BAD = [
@@ -43,6 +43,7 @@ BAD = [
     ("predstereo_line_interface", "STAGED", "2", "STAGED_must_be_0_or_1"),
     ("predstereo_tree", "FEATURE_WIDTH", "30", "FEATURE_WIDTH_must_be_1_to_29"),
     ("predstereo_tree", "LEAF_WIDTH", "0", "LEAF_WIDTH_must_be_at_least_1"),
+    ("predstereo_tree", "PIPE_MASK", "16'h0020", "PIPE_MASK_must_name_levels_0_to_4"),
     ("predstereo_frame_acc", "SUMS_LATENCY", "17", "SUMS_LATENCY_must_be_0_to_16"),
     ("predstereo_frame_count", "DECISION_LATENCY", "3", "DECISION_LATENCY_must_be_0_to_2"),
     ("predstereo_frame_count", "PIXEL_WIDTH", "5", "PIXEL_WIDTH_must_exceed_COUNT_WIDTH"),
@@ -67,13 +68,14 @@ GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "re
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:
     defines = [f"-P{top}.{k}={v}" for k, v in params.items()]
-    return subprocess.run(["iverilog", "-g2005", "-o", str(out), "-s", top, *defines, *map(str, rtl_sources())],
+    return subprocess.run(["iverilog", "-g2005", f"-I{rtl_include_dir()}", "-o", str(out), "-s", top, *defines, *map(str, rtl_sources())],
                           capture_output=True, text=True)
 
 
 def verilator(top: str, params: dict[str, str]) -> subprocess.CompletedProcess:
     defines = [f"-G{k}={v}" for k, v in params.items()]
-    return subprocess.run(["verilator", "--lint-only", "-Wall", "--top-module", top, *defines, *map(str, rtl_sources())],
+    return subprocess.run(["verilator", "--lint-only", "-Wall", f"-I{rtl_include_dir()}", "--top-module", top, *defines,
+                           *map(str, rtl_sources())],
                           capture_output=True, text=True)
 
 
@@ -86,7 +88,7 @@ def yosys(top: str, params: dict[str, str], folder: Path) -> subprocess.Complete
     prepare(folder)  # yowasp sees relative paths only: a copy of rtl/, init files included
     # Yosys's chparam reads Verilog constants, not a minus sign: a negative integer goes as its 32-bit two's complement.
     sets = " ".join(f"-set {k} {yosys_value(v)}" for k, v in params.items())
-    script = f"read_verilog {' '.join(f'rtl/{p.name}' for p in rtl_sources())}\nchparam {sets} {top}\nhierarchy -check -top {top}\n"
+    script = f"{READ_RTL} {' '.join(f'rtl/{p.name}' for p in rtl_sources())}\nchparam {sets} {top}\nhierarchy -check -top {top}\n"
     (folder / "check.ys").write_text(script)
     return subprocess.run([str(exe), "-q", "-s", "check.ys"], cwd=folder, capture_output=True, text=True, env=env)
 

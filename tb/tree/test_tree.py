@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
 """predstereo_tree: random trees and boundary vectors; RTL = model = scikit-learn.
 
-The tree is a 9-stage pipeline with two banks: each check loads one tree into
-one bank (the other bank holds a different tree, which must not leak in),
-then streams one feature vector a clock and reads each leaf 8 clocks after its label.
+The tree is a pipeline with two banks, 9 stages at its default PIPE_MASK and one fewer for each
+multiplexer level the mask leaves out: each check loads one tree into one bank (the other bank
+holds a different tree, which must not leak in), then streams one feature vector a clock and reads
+each leaf a clock less after its label than after its features.
 """
 
 from __future__ import annotations
@@ -12,18 +13,24 @@ import cocotb
 import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
-from predstereo.tb.common import pack, start_clock_and_reset
+from predstereo.tb.common import bench_params, pack, start_clock_and_reset
 from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, fitted_pair
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import ICARUS_SLOW, run
+from predstereo.timing import DECISION_PIPE, decision_tree_latency
 from predstereo.tree import CompleteTree
 from predstereo.treefiles import node_words
 
 TREES_PER_KIND = 12
-# Features presented in clock c come out in clock c + FEATURES_TO_LEAF (their
-# register copies, then stages 2..9); the label, read in stage 2, a clock later.
-FEATURES_TO_LEAF = 9
-LABEL_TO_LEAF = 8
+# Masks beside the default: every other level registered, and none (the multiplexers a wire).
+MASKS = (0x15, 0x00)
+
+
+def features_to_leaf() -> int:
+    """Features presented in clock c come out in clock c + this (their register copies, then the
+    operand and comparator stages and each registered level); the label, read a stage later,
+    one clock less after it."""
+    return decision_tree_latency(int(bench_params().get("PIPE_MASK", DECISION_PIPE)))
 
 
 async def load(dut: object, tree: CompleteTree, bank: int, other: CompleteTree) -> None:
@@ -48,13 +55,14 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
     other = arbitrary_tree(rng, 255)
     await load(dut, tree, int(rng.integers(0, 2)), other)
     index, value = [], []
-    label_lead = FEATURES_TO_LEAF - LABEL_TO_LEAF
-    for clock in range(len(x) + FEATURES_TO_LEAF):
+    latency = features_to_leaf()
+    label_lead = 1
+    for clock in range(len(x) + latency):
         if clock < len(x):
             dut.features.value = pack(list(x[clock, :4]), 20)
         if 0 <= clock - label_lead < len(x):
             dut.label.value = int(x[clock - label_lead, 4])
-        if clock >= FEATURES_TO_LEAF:
+        if clock >= latency:
             index.append(int(dut.leaf_index.value))
             value.append(int(dut.leaf_value.value))
         await FallingEdge(dut.clk)
@@ -98,3 +106,8 @@ async def arbitrary_register_contents(dut: object) -> None:
 @pytest.mark.parametrize("sim", ICARUS_SLOW)
 def test_tree(sim: str) -> None:
     run("predstereo_tree", __file__, sim)
+
+
+@pytest.mark.parametrize("mask", MASKS, ids=[f"pipe{m:02x}" for m in MASKS])
+def test_tree_pipe_mask(mask: int) -> None:
+    run("predstereo_tree", __file__, "verilator", {"PIPE_MASK": mask})

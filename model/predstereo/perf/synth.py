@@ -38,6 +38,10 @@ class SynthResult:
     area_um2: float | None
 
 
+# Yosys reads the RTL copy with its generated header's folder (yowasp sees relative paths only).
+READ_RTL = "read_verilog -Irtl/include"
+
+
 def prepare(folder: Path = SYNTH_DIR) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     if (folder / "rtl").exists():
@@ -89,7 +93,7 @@ def elaboration(top: str, parameters: dict[str, object], folder: Path) -> list[s
     """Yosys commands that read the RTL copy and elaborate `top` with `parameters`.
     chparam takes quoted strings where hierarchy -chparam does not; string values arrive quoted."""
     sources = " ".join(f"rtl/{p.name}" for p in sorted((folder / "rtl").glob("*.v")))
-    lines = [f"read_verilog {sources}"]
+    lines = [f"{READ_RTL} {sources}"]
     if parameters:
         lines.append(f"chparam {' '.join(f'-set {k} {v}' for k, v in parameters.items())} {top}")
     return [*lines, f"hierarchy -top {top}"]

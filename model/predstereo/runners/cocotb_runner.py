@@ -21,7 +21,7 @@ from pathlib import Path
 
 from ..builds import SIMULATORS
 from ..errors import InputError
-from ..paths import BUILD_DIR, RTL_DIR_ENV, rtl_sources
+from ..paths import BUILD_DIR, RTL_DIR_ENV, rtl_include_dir, rtl_sources
 
 TIMESCALE = ("1ns", "1ps")
 CLOCK_PERIOD_NS = 10
@@ -171,6 +171,7 @@ def run_bench(
         runner.build(
             sources=list(sources) if sources is not None else rtl_sources(),
             hdl_toplevel=toplevel,
+            includes=[rtl_include_dir()],
             parameters={k: verilog_value(v) for k, v in parameters.items()},
             build_dir=build_dir,
             build_args=build_args,

@@ -27,7 +27,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..paths import BUILD_DIR, REPO_ROOT, RTL_DIR
-from ..perf.synth import prepare, yosys
+from ..perf.synth import READ_RTL, prepare, yosys
 from ..tb.common import SUMMARY_ENV
 from .cocotb_runner import SIMULATORS
 
@@ -47,7 +47,7 @@ class Netlist:
 def rtl_digest() -> str:
     """Every file the synthesis reads: the RTL and the reset images."""
     digest = hashlib.sha1()
-    for path in sorted([*RTL_DIR.glob("*.v"), *(RTL_DIR / "init").glob("*.mem")]):
+    for path in sorted([*RTL_DIR.glob("*.v"), *(RTL_DIR / "include").glob("*.vh"), *(RTL_DIR / "init").glob("*.mem")]):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:12]
@@ -62,7 +62,7 @@ def gate_netlist() -> Netlist:
         prepare(folder)
         sources = " ".join(f"rtl/{p.name}" for p in sorted((folder / "rtl").glob("*.v")))
         script = [
-            f"read_verilog {sources}",
+            f"{READ_RTL} {sources}",
             f"hierarchy -check -top {TOP}",
             f"synth -flatten -top {TOP}",
             "opt_clean -purge",
