@@ -17,16 +17,7 @@
 `include "predstereo_defs.vh"
 
 module top_latency_check #(
-    parameter [63:0]  PROFILE          = "SPEED",  // the build profile under proof
-    // Clocks from a last beat's handshake to its line at the accumulators'
-    // gate: beat and line registers, the registered adder-tree levels, the
-    // count and gate stages in SPEED; the one tree level in AREA.
-    parameter integer FRONT_CLOCKS     = (PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA : `PREDSTEREO_FRONT_CLOCKS_SPEED,
-    // The profile's tree, start to valid.
-    parameter integer PREDICTOR_CLOCKS = (`PREDSTEREO_TREE(PROFILE) == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK
-                                                                              : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL,
-    // Clocks from the last beat's handshake to result_valid, at most.
-    parameter integer BOUND            = (PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA : `PREDSTEREO_LATENCY_BOUND_SPEED
+    parameter [63:0]  PROFILE          = "SPEED"   // the build profile under proof
 ) (
     input wire          clk,
     input wire          rst_in,
@@ -40,6 +31,16 @@ module top_latency_check #(
     input wire [31:0]   pwdata
 );
 
+  // The profile's figures, from the timing model through the generated header.
+  // Clocks from a last beat's handshake to its line at the accumulators'
+  // gate: beat and line registers, the registered adder-tree levels, the
+  // count and gate stages in SPEED; the one tree level in AREA.
+  localparam integer FRONT_CLOCKS     = (PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA : `PREDSTEREO_FRONT_CLOCKS_SPEED;
+  // The profile's tree, start to valid.
+  localparam integer PREDICTOR_CLOCKS = (`PREDSTEREO_TREE(PROFILE) == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK
+                                                                             : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL;
+  // Clocks from the last beat's handshake to result_valid, at most.
+  localparam integer BOUND            = (PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA : `PREDSTEREO_LATENCY_BOUND_SPEED;
   localparam integer RUN   = `PREDSTEREO_FINALISER_RUN;  // the finaliser contract's run
   localparam integer SLOTS = 5;               // frames the monitor can track; the design holds at most 4
   localparam integer AGE_WIDTH = 10;          // ages saturate at 1023, above any bound checked

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 from . import constants, timing, tree
 from .builds import PROFILES, reader_issue_ahead
@@ -69,8 +68,6 @@ def header_text() -> str:
         f"`define PREDSTEREO_NODE_WIDTH {node_width}",
         f"`define PREDSTEREO_NODES_BUS_WIDTH {tree.NODE_SLOTS * node_width}",
         f"`define PREDSTEREO_CONF_WIDTH {CONF_WIDTH}",
-        "// The parallel tree's registered multiplexer levels (bit d: the level that picks depth d).",
-        f"`define PREDSTEREO_DECISION_PIPE 16'h{timing.DECISION_PIPE:04X}",
         f"`define PREDSTEREO_CONF_LEAVES_BUS_WIDTH {tree.LEAF_SLOTS * CONF_WIDTH}",
         "// APB: a 4 KiB register window of 32-bit words.",
         f"`define PREDSTEREO_APB_ADDR_WIDTH {WORD_BITS + 2}",
@@ -81,6 +78,8 @@ def header_text() -> str:
         f"`define PREDSTEREO_FINALISER_RUN {timing.FINALISER_RUN}",
         "// Clocks a finished frame can wait on an idle finaliser, past the run ahead of it.",
         f"`define PREDSTEREO_WAIT_IDLE {timing.WAIT_IDLE}",
+        "// The parallel tree's registered multiplexer levels (bit d: the level that picks depth d).",
+        f"`define PREDSTEREO_DECISION_PIPE 16'h{timing.DECISION_PIPE:04X}",
         "// The predictor, start to valid, by tree form.",
         f"`define PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL {timing.predictor_clocks('PARALLEL')}",
         f"`define PREDSTEREO_PREDICTOR_CLOCKS_WALK {timing.predictor_clocks('WALK')}",
@@ -115,11 +114,11 @@ def main(argv: list[str] | None = None) -> int:
     current = HEADER.read_text() if HEADER.exists() else ""
     if args.check:
         if current != text:
-            print(f"{HEADER.relative_to(HEADER.parents[2])} is stale: run python -m predstereo.rtl_defs", file=sys.stderr)
+            print(f"{HEADER}: stale (python -m predstereo.rtl_defs)", file=sys.stderr)
             return 1
         return 0
     if current != text:
-        Path(HEADER).parent.mkdir(parents=True, exist_ok=True)
+        HEADER.parent.mkdir(parents=True, exist_ok=True)
         HEADER.write_text(text)
         print(f"wrote {HEADER}")
     return 0

@@ -25,8 +25,6 @@
 `define PREDSTEREO_NODE_WIDTH 23
 `define PREDSTEREO_NODES_BUS_WIDTH 713
 `define PREDSTEREO_CONF_WIDTH 8
-// The parallel tree's registered multiplexer levels (bit d: the level that picks depth d).
-`define PREDSTEREO_DECISION_PIPE 16'h001F
 `define PREDSTEREO_CONF_LEAVES_BUS_WIDTH 256
 // APB: a 4 KiB register window of 32-bit words.
 `define PREDSTEREO_APB_ADDR_WIDTH 12
@@ -37,6 +35,8 @@
 `define PREDSTEREO_FINALISER_RUN 222
 // Clocks a finished frame can wait on an idle finaliser, past the run ahead of it.
 `define PREDSTEREO_WAIT_IDLE 3
+// The parallel tree's registered multiplexer levels (bit d: the level that picks depth d).
+`define PREDSTEREO_DECISION_PIPE 16'h001F
 // The predictor, start to valid, by tree form.
 `define PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL 20
 `define PREDSTEREO_PREDICTOR_CLOCKS_WALK 15
