@@ -13,26 +13,30 @@
 `include "predstereo_defs.vh"
 
 module finaliser_check #(
-    parameter [63:0] SQUARER = "SERIAL"
+    parameter [63:0]  SQUARER = "SERIAL",
+    parameter integer TEXTURE = 0  // 1: with T_L and T_R's two divisions (SPEC section 8)
 ) (
     input wire        clk,
     input wire        start,
-    input wire [3*24+6*32-1:0] totals  // any frame's totals (N, sums, dark counts; packed as predstereo_frame_acc packs them)
+    // Any frame's totals (N, sums, dark counts, and E_L, E_R, Q with TEXTURE; packed as predstereo_frame_acc packs them).
+    input wire [(3+TEXTURE)*24+(6+2*TEXTURE)*32-1:0] totals
 );
 
-  localparam integer RUN = `PREDSTEREO_FINALISER_RUN;  // accepted start to done
+  // Accepted start to done.
+  localparam integer RUN = TEXTURE != 0 ? `PREDSTEREO_FINALISER_RUN_TEXTURE : `PREDSTEREO_FINALISER_RUN;
 
   reg first = 1'b1;
   always @(posedge clk) first <= 1'b0;
   wire rst = first;
 
   wire        busy, done;
-  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_share_l, brightness_r, dark_share_r;
+  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_share_l, brightness_r, dark_share_r, texture_l, texture_r;
 
   predstereo_finaliser #(
       .PIXEL_WIDTH(24),
       .SQUARER    (SQUARER),
-      .ROM_FILE   ("rtl/init/product8x8.mem")
+      .ROM_FILE   ("rtl/init/product8x8.mem"),
+      .TEXTURE    (TEXTURE)
   ) dut (
       .clk         (clk),
       .rst         (rst),
@@ -43,7 +47,9 @@ module finaliser_check #(
       .brightness_l(brightness_l),
       .dark_share_l(dark_share_l),
       .brightness_r(brightness_r),
-      .dark_share_r(dark_share_r)
+      .dark_share_r(dark_share_r),
+      .texture_l   (texture_l),
+      .texture_r   (texture_r)
   );
 
   // accepted[p]: a start was taken p + 1 clocks ago.

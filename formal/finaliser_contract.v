@@ -13,23 +13,27 @@
 module predstereo_finaliser #(
     parameter integer PIXEL_WIDTH = 24,                        // as the real module's
     parameter [63:0]  SQUARER     = "SERIAL",                  // as the real module's (no effect on the run length)
-    parameter         ROM_FILE    = "rtl/init/product8x8.mem"  // as the real module's (unused)
+    parameter         ROM_FILE    = "rtl/init/product8x8.mem", // as the real module's (unused)
+    parameter integer TEXTURE     = 0                          // as the real module's: it sets the run
 ) (
     input  wire                     clk,
     input  wire                     rst,
     input  wire                     start,
     /* verilator lint_off UNUSEDSIGNAL */
-    input  wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] totals,
+    input  wire [(3+TEXTURE)*PIXEL_WIDTH+(6+2*TEXTURE)*(PIXEL_WIDTH+8)-1:0] totals,
     /* verilator lint_on UNUSEDSIGNAL */
     output wire                     busy,
     output wire                     done,
     output wire [19:0]              brightness_l,
     output wire [19:0]              dark_share_l,
     output wire [19:0]              brightness_r,
-    output wire [19:0]              dark_share_r
+    output wire [19:0]              dark_share_r,
+    output wire [19:0]              texture_l,
+    output wire [19:0]              texture_r
 );
 
-  localparam integer RUN = `PREDSTEREO_FINALISER_RUN;  // accepted start to done, as formal/finaliser.sby proves
+  // Accepted start to done, as formal/finaliser.sby proves (tasks serial and texture).
+  localparam integer RUN = TEXTURE != 0 ? `PREDSTEREO_FINALISER_RUN_TEXTURE : `PREDSTEREO_FINALISER_RUN;
 
   // clocks_q: clocks since the run's start, 0 while idle.
   reg [8:0] clocks_q;
@@ -49,7 +53,9 @@ module predstereo_finaliser #(
   assign busy = (clocks_q != 9'd0) && (clocks_q != RUN[8:0]);
   assign done = (clocks_q == RUN[8:0]);
 
-  (* anyseq *) reg [19:0] free_brightness_l, free_dark_share_l, free_brightness_r, free_dark_share_r;
+  (* anyseq *) reg [19:0] free_brightness_l, free_dark_share_l, free_brightness_r, free_dark_share_r, free_texture_l, free_texture_r;
+  assign texture_l    = free_texture_l;
+  assign texture_r    = free_texture_r;
   assign brightness_l = free_brightness_l;
   assign dark_share_l = free_dark_share_l;
   assign brightness_r = free_brightness_r;

@@ -9,13 +9,14 @@
 `include "predstereo_defs.vh"
 
 module predstereo_predictor #(
-    parameter [63:0] TREE = "PARALLEL"  // as the real module's: it sets the latency
+    parameter [63:0]  TREE     = "PARALLEL",  // as the real module's: it sets the latency
+    parameter integer FEATURES = 4            // as the real module's (the bus width)
 ) (
     input  wire          clk,
     input  wire          rst,
     input  wire          start,
     /* verilator lint_off UNUSEDSIGNAL */
-    input  wire [79:0]   features,
+    input  wire [FEATURES*20-1:0] features,
     input  wire [712:0]  sel_nodes,
     input  wire [31:0]   sel_leaves,
     input  wire [712:0]  conf_nodes,

@@ -17,7 +17,8 @@
 `include "predstereo_defs.vh"
 
 module top_latency_check #(
-    parameter [63:0]  PROFILE          = "SPEED"   // the build profile under proof
+    parameter [63:0]  PROFILE          = "SPEED",  // the build profile under proof
+    parameter integer TEXTURE          = 0         // 1: the texture build (SPEC section 8)
 ) (
     input wire          clk,
     input wire          rst_in,
@@ -35,13 +36,20 @@ module top_latency_check #(
   // Clocks from a last beat's handshake to its line at the accumulators'
   // gate: beat and line registers, the registered adder-tree levels, the
   // count and gate stages in SPEED; the one tree level in AREA.
-  localparam integer FRONT_CLOCKS     = (PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA : `PREDSTEREO_FRONT_CLOCKS_SPEED;
+  localparam integer FRONT_CLOCKS     = TEXTURE != 0 ? ((PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA_TEXTURE
+                                                                            : `PREDSTEREO_FRONT_CLOCKS_SPEED_TEXTURE)
+                                                     : ((PROFILE == "AREA") ? `PREDSTEREO_FRONT_CLOCKS_AREA
+                                                                            : `PREDSTEREO_FRONT_CLOCKS_SPEED);
   // The profile's tree, start to valid.
   localparam integer PREDICTOR_CLOCKS = (`PREDSTEREO_TREE(PROFILE) == "WALK") ? `PREDSTEREO_PREDICTOR_CLOCKS_WALK
                                                                              : `PREDSTEREO_PREDICTOR_CLOCKS_PARALLEL;
   // Clocks from the last beat's handshake to result_valid, at most.
-  localparam integer BOUND            = (PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA : `PREDSTEREO_LATENCY_BOUND_SPEED;
-  localparam integer RUN   = `PREDSTEREO_FINALISER_RUN;  // the finaliser contract's run
+  // SPEC's bound is 512 clocks, 640 with TEXTURE = 1 (section 8).
+  localparam integer BOUND            = TEXTURE != 0 ? ((PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA_TEXTURE
+                                                                            : `PREDSTEREO_LATENCY_BOUND_SPEED_TEXTURE)
+                                                     : ((PROFILE == "AREA") ? `PREDSTEREO_LATENCY_BOUND_AREA
+                                                                            : `PREDSTEREO_LATENCY_BOUND_SPEED);
+  localparam integer RUN   = TEXTURE != 0 ? `PREDSTEREO_FINALISER_RUN_TEXTURE : `PREDSTEREO_FINALISER_RUN;  // the finaliser contract's run
   localparam integer SLOTS = 5;               // frames the monitor can track; the design holds at most 4
   localparam integer AGE_WIDTH = 10;          // ages saturate at 1023, above any bound checked
 
@@ -54,7 +62,8 @@ module top_latency_check #(
   wire [7:0]  result_conf;
 
   predstereo_top #(
-      .PROFILE(PROFILE)
+      .PROFILE(PROFILE),
+      .TEXTURE(TEXTURE)
   ) dut (
       .clk            (clk),
       .rst            (rst),

@@ -13,6 +13,12 @@
 // PROFILE "AREA" drops the input and line registers: the line checks and
 // the trees work on the beat as it is taken, and TREE_PIPE's registers
 // (at least one level) are the only stage before accumulators that clear.
+//
+// TEXTURE = 1 adds SPEC section 8: each image's line texture (grey levels,
+// steps and a step tree) beside its line statistics, the step sums and
+// the pair count in the accumulators, and T_L, T_R from the finaliser.
+// STEP_PIPE's stages lie ahead of the step tree, so the channel sums wait
+// as many clocks for the step sums.
 `default_nettype none
 `include "predstereo_defs.vh"
 
@@ -21,7 +27,9 @@ module predstereo_datapath #(
     parameter         ROM_FILE    = "rtl/init/product8x8.mem", // product table for SQUARER "LUT"
     parameter integer PIXEL_WIDTH = 24,                        // width of N; SPEC fixes 24
     parameter [63:0]  PROFILE     = "SPEED",                   // "SPEED": registered beat and line stages, staged accumulators; "AREA": neither
-    parameter [15:0]  TREE_PIPE   = `PREDSTEREO_TREE_PIPE(PROFILE)  // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
+    parameter [15:0]  TREE_PIPE   = `PREDSTEREO_TREE_PIPE(PROFILE),  // adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums)
+    parameter integer TEXTURE     = 0,                         // 1: also T_L and T_R (SPEC section 8)
+    parameter [1:0]   STEP_PIPE   = `PREDSTEREO_STEP_PIPE(PROFILE)  // TEXTURE = 1: bit 0 registers the grey levels, bit 1 the steps
 ) (
     input  wire                    clk,
     input  wire                    rst,
@@ -35,6 +43,8 @@ module predstereo_datapath #(
     output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_dark_l,
     output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_brightness_r,
     output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_dark_r,
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_texture_l,  // TEXTURE = 1; else 0
+    output wire [`PREDSTEREO_FEATURE_WIDTH-1:0] feat_texture_r,
     output wire [PIXEL_WIDTH-1:0]  feat_pixels,
     output wire                    feat_proto_error,
     output wire                    feat_overflow
@@ -59,6 +69,8 @@ module predstereo_datapath #(
   localparam integer TREE_LATENCY = pipe_depth(TREE_PIPE, $clog2(PIXELS_PER_LINE));
 
   localparam integer STAGED = `PREDSTEREO_STAGED(PROFILE);  // input and line registers, and staged accumulators
+  // Clocks the step sums trail the channel sums by, ahead of their trees.
+  localparam integer STEP_LATENCY = TEXTURE != 0 ? (STEP_PIPE[0] ? 1 : 0) + (STEP_PIPE[1] ? 1 : 0) : 0;
 
   generate
     if (PROFILE != "SPEED" && PROFILE != "AREA") begin : g_bad_profile
@@ -71,6 +83,9 @@ module predstereo_datapath #(
     end
     if (PIXEL_WIDTH < 6 || PIXEL_WIDTH > 32) begin : g_bad_width
       predstereo_parameter_error_PIXEL_WIDTH_must_be_6_to_32 u_error ();
+    end
+    if (TEXTURE < 0 || TEXTURE > 1) begin : g_bad_texture
+      predstereo_parameter_error_TEXTURE_must_be_0_or_1 u_error ();
     end
   endgenerate
 
@@ -114,6 +129,8 @@ module predstereo_datapath #(
 
   wire [SUM_WIDTH-1:0]   l_red, l_green, l_blue, r_red, r_green, r_blue;
   wire [COUNT_WIDTH-1:0] l_dark, r_dark;
+  wire [SUM_WIDTH-1:0]   l_red_tree, l_green_tree, l_blue_tree, r_red_tree, r_green_tree, r_blue_tree;
+  wire [COUNT_WIDTH-1:0] l_dark_tree, r_dark_tree;
 
   predstereo_line_stats #(
       .PIXELS_PER_LINE(PIXELS_PER_LINE),
@@ -122,10 +139,10 @@ module predstereo_datapath #(
       .clk       (clk),
       .channels  (line_left),
       .slot_valid(slot_valid_l),
-      .sum_red   (l_red),
-      .sum_green (l_green),
-      .sum_blue  (l_blue),
-      .dark_count(l_dark)
+      .sum_red   (l_red_tree),
+      .sum_green (l_green_tree),
+      .sum_blue  (l_blue_tree),
+      .dark_count(l_dark_tree)
   );
 
   predstereo_line_stats #(
@@ -135,10 +152,60 @@ module predstereo_datapath #(
       .clk       (clk),
       .channels  (line_right),
       .slot_valid(slot_valid_r),
-      .sum_red   (r_red),
-      .sum_green (r_green),
-      .sum_blue  (r_blue),
-      .dark_count(r_dark)
+      .sum_red   (r_red_tree),
+      .sum_green (r_green_tree),
+      .sum_blue  (r_blue_tree),
+      .dark_count(r_dark_tree)
+  );
+
+  // ------------------------------------------------------- line texture
+  localparam integer STEP_SUM_WIDTH = 8 + $clog2(PIXELS_PER_LINE - 1);
+  wire [SUM_WIDTH-1:0] l_steps, r_steps;
+  generate
+    if (TEXTURE != 0) begin : g_texture
+      wire [STEP_SUM_WIDTH-1:0] l_step_sum, r_step_sum;
+      predstereo_line_texture #(
+          .PIXELS_PER_LINE(PIXELS_PER_LINE),
+          .STEP_PIPE      (STEP_PIPE),
+          .TREE_PIPE      (TREE_PIPE)
+      ) u_texture_l (
+          .clk       (clk),
+          .channels  (line_left),
+          .slot_valid(slot_valid_l[0 +: PIXELS_PER_LINE]),
+          .step_sum  (l_step_sum)
+      );
+      predstereo_line_texture #(
+          .PIXELS_PER_LINE(PIXELS_PER_LINE),
+          .STEP_PIPE      (STEP_PIPE),
+          .TREE_PIPE      (TREE_PIPE)
+      ) u_texture_r (
+          .clk       (clk),
+          .channels  (line_right),
+          .slot_valid(slot_valid_r[0 +: PIXELS_PER_LINE]),
+          .step_sum  (r_step_sum)
+      );
+      // A line's 20 steps need no wider a sum than its 21 bytes.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [SUM_WIDTH+STEP_SUM_WIDTH-1:0] l_wide = {{SUM_WIDTH{1'b0}}, l_step_sum};
+      wire [SUM_WIDTH+STEP_SUM_WIDTH-1:0] r_wide = {{SUM_WIDTH{1'b0}}, r_step_sum};
+      /* verilator lint_on UNUSEDSIGNAL */
+      assign l_steps = l_wide[SUM_WIDTH-1:0];
+      assign r_steps = r_wide[SUM_WIDTH-1:0];
+    end else begin : g_paper
+      assign l_steps = {SUM_WIDTH{1'b0}};
+      assign r_steps = {SUM_WIDTH{1'b0}};
+    end
+  endgenerate
+
+  // The channel sums and dark counts wait for the step sums.
+  predstereo_delay #(
+      .WIDTH(6 * SUM_WIDTH + 2 * COUNT_WIDTH),
+      .DEPTH(STEP_LATENCY)
+  ) u_sums_to_steps (
+      .clk     (clk),
+      .rst     (1'b0),  // a line's values are whole when they leave: nothing to clear
+      .in_bits ({r_dark_tree, r_blue_tree, r_green_tree, r_red_tree, l_dark_tree, l_blue_tree, l_green_tree, l_red_tree}),
+      .out_bits({r_dark, r_blue, r_green, r_red, l_dark, l_blue, l_green, l_red})
   );
 
   // Whether a line adds pixels, decided here and carried beside the
@@ -149,7 +216,8 @@ module predstereo_datapath #(
   // --------------------------------------------------------- accumulators
   wire                   finaliser_busy;
   wire                   finaliser_start;
-  localparam integer TOTALS_WIDTH = 3 * PIXEL_WIDTH + 6 * (PIXEL_WIDTH + 8);  // N, then each image's three sums and dark count
+  // N, then each image's three sums and dark count; with TEXTURE, E_L, E_R and Q.
+  localparam integer TOTALS_WIDTH = (3 + TEXTURE) * PIXEL_WIDTH + (6 + 2 * TEXTURE) * (PIXEL_WIDTH + 8);
   wire [TOTALS_WIDTH-1:0] snap_totals;
   wire                    snap_proto_error, snap_overflow;
 
@@ -158,7 +226,8 @@ module predstereo_datapath #(
       .LINE_WIDTH  (SUM_WIDTH),
       .COUNT_WIDTH (COUNT_WIDTH),
       .CLEARING    (1 - STAGED),
-      .SUMS_LATENCY(TREE_LATENCY)
+      .SUMS_LATENCY(TREE_LATENCY + STEP_LATENCY),
+      .TEXTURE     (TEXTURE)
   ) u_acc (
       .clk                (clk),
       .rst                (rst),
@@ -175,6 +244,8 @@ module predstereo_datapath #(
       .line_r_green       (r_green),
       .line_r_blue        (r_blue),
       .line_r_dark        (r_dark),
+      .line_l_steps       (l_steps),
+      .line_r_steps       (r_steps),
       .finaliser_busy     (finaliser_busy),
       .finaliser_free     (finaliser_free),
       .finaliser_free_next(finaliser_free_next),
@@ -191,7 +262,8 @@ module predstereo_datapath #(
   predstereo_finaliser #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
       .SQUARER    (SQUARER),
-      .ROM_FILE   (ROM_FILE)
+      .ROM_FILE   (ROM_FILE),
+      .TEXTURE    (TEXTURE)
   ) u_finaliser (
       .clk         (clk),
       .rst         (rst),
@@ -202,7 +274,9 @@ module predstereo_datapath #(
       .brightness_l(feat_brightness_l),
       .dark_share_l(feat_dark_l),
       .brightness_r(feat_brightness_r),
-      .dark_share_r(feat_dark_r)
+      .dark_share_r(feat_dark_r),
+      .texture_l   (feat_texture_l),
+      .texture_r   (feat_texture_r)
   );
 
   // The snapshot can be refilled on the clock after `done`: latch its

@@ -16,7 +16,8 @@ module predstereo_frame_acc #(
     parameter integer LINE_WIDTH   = 13,  // width of one line's channel sum
     parameter integer COUNT_WIDTH  = 5,   // width of one line's pixel and dark counts
     parameter integer CLEARING     = 0,   // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
-    parameter integer SUMS_LATENCY = 0    // clocks from a line's side band to its sums (the line statistics' pipeline)
+    parameter integer SUMS_LATENCY = 0,   // clocks from a line's side band to its sums (the line statistics' pipeline)
+    parameter integer TEXTURE      = 0    // 1: also the step sums and the pair count (SPEC section 8)
 ) (
     input  wire                      clk,
     input  wire                      rst,
@@ -34,14 +35,17 @@ module predstereo_frame_acc #(
     input  wire [LINE_WIDTH-1:0]     line_r_green,
     input  wire [LINE_WIDTH-1:0]     line_r_blue,
     input  wire [COUNT_WIDTH-1:0]    line_r_dark,
+    input  wire [LINE_WIDTH-1:0]     line_l_steps,      // TEXTURE = 1: each image's step sum
+    input  wire [LINE_WIDTH-1:0]     line_r_steps,
     input  wire                      finaliser_busy,
     output wire                      finaliser_free,
     output wire                      finaliser_free_next,  // finaliser_free of the next clock
     output wire                      handover,
     output wire                      finaliser_start,
     // Low to high: N, the left image's red, green, blue sums (PIXEL_WIDTH + 8
-    // bits each) and dark count (PIXEL_WIDTH), then the right image's.
-    output wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] snap_totals,
+    // bits each) and dark count (PIXEL_WIDTH), then the right image's; with
+    // TEXTURE, then E_L, E_R (PIXEL_WIDTH + 8 bits each) and Q (PIXEL_WIDTH).
+    output wire [(3+TEXTURE)*PIXEL_WIDTH+(6+2*TEXTURE)*(PIXEL_WIDTH+8)-1:0] snap_totals,
     output wire                      snap_proto_error,
     output wire                      snap_overflow
 );
@@ -102,7 +106,8 @@ module predstereo_frame_acc #(
       .PIXEL_WIDTH(PIXEL_WIDTH),
       .LINE_WIDTH (LINE_WIDTH),
       .COUNT_WIDTH(COUNT_WIDTH),
-      .CLEARING   (CLEARING)
+      .CLEARING   (CLEARING),
+      .TEXTURE    (TEXTURE)
   ) u_sums (
       .clk              (clk),
       .rst              (rst),
@@ -119,6 +124,8 @@ module predstereo_frame_acc #(
       .line_r_green     (line_r_green),
       .line_r_blue      (line_r_blue),
       .line_r_dark      (line_r_dark),
+      .line_l_steps     (line_l_steps),
+      .line_r_steps     (line_r_steps),
       .skip             (skip),
       .handover         (handover),
       .added_valid      (added_valid),

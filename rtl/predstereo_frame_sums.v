@@ -7,14 +7,17 @@
 // never clear and a base (the snapshot is end minus base); CLEARING = 1
 // (area profile): accumulators that restart at the handover, no stage.
 // `added_*` is the side band of the line whose addend enters the totals in
-// this clock, for the handover's frame end and flags.
+// this clock, for the handover's frame end and flags. TEXTURE = 1 adds
+// SPEC section 8's sums: each image's step sum E and the pair count Q
+// (a counted line of c pixels holds c - 1 pairs).
 `default_nettype none
 
 module predstereo_frame_sums #(
     parameter integer PIXEL_WIDTH = 24,  // width of N
     parameter integer LINE_WIDTH  = 13,  // width of one line's channel sum
     parameter integer COUNT_WIDTH = 5,   // width of one line's pixel and dark counts
-    parameter integer CLEARING    = 0    // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
+    parameter integer CLEARING    = 0,   // 0: staged running totals (speed profile); 1: accumulators that clear (area profile)
+    parameter integer TEXTURE     = 0    // 1: also E_L, E_R and Q (SPEC section 8)
 ) (
     input  wire                   clk,
     input  wire                   rst,
@@ -32,6 +35,8 @@ module predstereo_frame_sums #(
     input  wire [LINE_WIDTH-1:0]  line_r_green,
     input  wire [LINE_WIDTH-1:0]  line_r_blue,
     input  wire [COUNT_WIDTH-1:0] line_r_dark,
+    input  wire [LINE_WIDTH-1:0]  line_l_steps,      // TEXTURE = 1: each image's step sum
+    input  wire [LINE_WIDTH-1:0]  line_r_steps,
     input  wire                   skip,              // predstereo_frame_count's decision for this line
     input  wire                   handover,          // the finished frame's totals move into the snapshot
     output wire                   added_valid,
@@ -39,8 +44,9 @@ module predstereo_frame_sums #(
     output wire                   added_proto_error,
     output wire                   added_overflow,    // the line has pixels and was skipped: its frame overflowed
     // Low to high: N, the left image's red, green, blue sums (PIXEL_WIDTH + 8
-    // bits each) and dark count (PIXEL_WIDTH), then the right image's.
-    output wire [3*PIXEL_WIDTH+6*(PIXEL_WIDTH+8)-1:0] snap_totals
+    // bits each) and dark count (PIXEL_WIDTH), then the right image's; with
+    // TEXTURE, then E_L, E_R (PIXEL_WIDTH + 8 bits each) and Q (PIXEL_WIDTH).
+    output wire [(3+TEXTURE)*PIXEL_WIDTH+(6+2*TEXTURE)*(PIXEL_WIDTH+8)-1:0] snap_totals
 );
 
   // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
@@ -54,12 +60,15 @@ module predstereo_frame_sums #(
     if (CLEARING < 0 || CLEARING > 1) begin : g_bad_clearing
       predstereo_parameter_error_CLEARING_must_be_0_or_1 u_error ();
     end
+    if (TEXTURE < 0 || TEXTURE > 1) begin : g_bad_texture
+      predstereo_parameter_error_TEXTURE_must_be_0_or_1 u_error ();
+    end
   endgenerate
 
   localparam integer SUM_WIDTH   = PIXEL_WIDTH + 8;
-  localparam integer TOTAL_WIDTH = 3 * PIXEL_WIDTH + 6 * SUM_WIDTH;  // snap_totals' fields
-  localparam integer FIELDS      = 9;
-  localparam integer SKIP_COPIES = 3;  // copies of the skip decision, each for three fields' addends
+  localparam integer TOTAL_WIDTH = (3 + TEXTURE) * PIXEL_WIDTH + (6 + 2 * TEXTURE) * SUM_WIDTH;  // snap_totals' fields
+  localparam integer FIELDS      = 9 + 3 * TEXTURE;
+  localparam integer SKIP_COPIES = FIELDS / 3;  // copies of the skip decision, each for three fields' addends
 
   function [SUM_WIDTH-1:0] widen_sum(input [LINE_WIDTH-1:0] value);
     widen_sum = {{(SUM_WIDTH-LINE_WIDTH){1'b0}}, value};
@@ -69,21 +78,38 @@ module predstereo_frame_sums #(
   endfunction
   // Constant functions run only while elaborating: no line points to cover.
   /* verilator coverage_off */
+  // Fields: 0 N; 1-3, 5-7 the channel sums; 4, 8 the dark counts; 9, 10 E_L, E_R; 11 Q.
   function integer field_lsb(input integer f);
-    field_lsb = (f == 0) ? 0 :
-                (f <= 4) ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
-                           2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH;
+    field_lsb = (f == 0)  ? 0 :
+                (f <= 4)  ? PIXEL_WIDTH + (f - 1) * SUM_WIDTH :
+                (f <= 8)  ? 2 * PIXEL_WIDTH + (f - 2) * SUM_WIDTH :
+                            3 * PIXEL_WIDTH + (f - 3) * SUM_WIDTH;
   endfunction
   function integer field_width(input integer f);
-    field_width = (f == 0 || f == 4 || f == 8) ? PIXEL_WIDTH : SUM_WIDTH;
+    field_width = (f == 0 || f == 4 || f == 8 || f == 11) ? PIXEL_WIDTH : SUM_WIDTH;
   endfunction
   /* verilator coverage_on */
 
   // The line in the totals' field layout (its constant-zero upper bits cost no flops).
-  wire [TOTAL_WIDTH-1:0] line_in = {
+  localparam integer PAPER_WIDTH = 3 * PIXEL_WIDTH + 6 * SUM_WIDTH;
+  wire [PAPER_WIDTH-1:0] paper_in = {
       widen_count(line_r_dark), widen_sum(line_r_blue), widen_sum(line_r_green), widen_sum(line_r_red),
       widen_count(line_l_dark), widen_sum(line_l_blue), widen_sum(line_l_green), widen_sum(line_l_red),
       widen_count(line_pixels)};
+  wire [TOTAL_WIDTH-1:0] line_in;
+  generate
+    if (TEXTURE != 0) begin : g_texture_in
+      // A line that adds no pixels adds no pairs; a skipped one adds nothing at all.
+      wire [COUNT_WIDTH-1:0] line_pairs = line_has_pixels ? line_pixels - {{(COUNT_WIDTH-1){1'b0}}, 1'b1} : {COUNT_WIDTH{1'b0}};
+      assign line_in = {widen_count(line_pairs), widen_sum(line_r_steps), widen_sum(line_l_steps), paper_in};
+    end else begin : g_paper_in
+      // Without the texture the step sums have no field.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire [LINE_WIDTH-1:0] unused_steps = line_l_steps ^ line_r_steps;
+      /* verilator lint_on UNUSEDSIGNAL */
+      assign line_in = paper_in;
+    end
+  endgenerate
 
   reg [TOTAL_WIDTH-1:0] acc_q;
   reg [TOTAL_WIDTH-1:0] snap_q;

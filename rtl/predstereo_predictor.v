@@ -20,12 +20,13 @@
 `include "predstereo_defs.vh"
 
 module predstereo_predictor #(
-    parameter [63:0] TREE = "PARALLEL"  // "PARALLEL" (pipelined, the speed profile) or "WALK" (one comparator, the area profile)
+    parameter [63:0]  TREE     = "PARALLEL",  // "PARALLEL" (pipelined, the speed profile) or "WALK" (one comparator, the area profile)
+    parameter integer FEATURES = 4            // features on the bus: 4, or 6 with T_L, T_R (SPEC section 8)
 ) (
     input  wire          clk,
     input  wire          rst,
     input  wire          start,        // features valid; they hold at least 11 clocks
-    input  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0]   features,     // B_L, K_L, B_R, K_R, 20 bits each
+    input  wire [FEATURES*`PREDSTEREO_FEATURE_WIDTH-1:0] features,   // B_L, K_L, B_R, K_R (, T_L, T_R), 20 bits each
     input  wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  sel_nodes,    // 31 x {feature[2:0], threshold[19:0]}
     input  wire [`PREDSTEREO_TREE_LEAVES-1:0] sel_leaves,   // 32 labels
     input  wire [`PREDSTEREO_NODES_BUS_WIDTH-1:0]  conf_nodes,
@@ -82,7 +83,8 @@ module predstereo_predictor #(
 
       predstereo_tree_walk #(
           .FEATURE_WIDTH(20),
-          .LEAF_WIDTH   (8)
+          .LEAF_WIDTH   (8),
+          .FEATURES     (FEATURES)
       ) u_tree (
           .clk       (clk),
           .rst       (rst),
@@ -154,7 +156,8 @@ module predstereo_predictor #(
       predstereo_tree #(
           .FEATURE_WIDTH(`PREDSTEREO_FEATURE_WIDTH),
           .LEAF_WIDTH   (`PREDSTEREO_CONF_WIDTH),
-          .PIPE_MASK    (PIPE_MASK)
+          .PIPE_MASK    (PIPE_MASK),
+          .FEATURES     (FEATURES)
       ) u_tree (
           .clk       (clk),
           .load      (start || conf_load),

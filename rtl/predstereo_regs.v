@@ -5,7 +5,8 @@
 // contents of the four init files. A soft reset (CTRL bit 2) clears the
 // status, counters and last-result registers but keeps the configuration
 // (CTRL, CONF_MIN, both trees), so a host can recover the stream without
-// reprogramming.
+// reprogramming. TEXTURE = 1 maps SPEC section 8's FEATURE5, FEATURE6 and
+// CAPS; TEXTURE = 0 leaves them unmapped, as the paper's block has them.
 `default_nettype none
 `include "predstereo_defs.vh"
 
@@ -14,7 +15,8 @@ module predstereo_regs #(
     parameter        SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",  // 31 words {9'b0, feature, threshold}
     parameter        SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem", // 32 labels
     parameter        CONF_NODES_FILE  = "rtl/init/conf_nodes.mem", // 31 words
-    parameter        CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem" // 32 confidences
+    parameter        CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem", // 32 confidences
+    parameter integer TEXTURE         = 0                           // 1: FEATURE5, FEATURE6 and CAPS (SPEC section 8)
 ) (
     input  wire          clk,
     input  wire          rst,
@@ -24,7 +26,7 @@ module predstereo_regs #(
     input  wire          pwrite,
     input  wire [`PREDSTEREO_APB_ADDR_WIDTH-1:0]   paddr,
     input  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] pwdata,
-    output reg  [`PREDSTEREO_APB_DATA_WIDTH-1:0] prdata,
+    output wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] prdata,
     output wire          pready,
     output wire          pslverr,
     // Results of the block
@@ -35,7 +37,7 @@ module predstereo_regs #(
     input  wire          result_proto_error,
     input  wire          result_overflow,
     input  wire [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] result_pixels,
-    input  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0]   result_features,
+    input  wire [(4+2*TEXTURE)*`PREDSTEREO_FEATURE_WIDTH-1:0] result_features,  // B_L, K_L, B_R, K_R (, T_L, T_R)
     input  wire          busy,
     // Configuration
     output wire          enable_next,      // CTRL.enable of the next clock (the top's stream gating is a register)
@@ -50,6 +52,13 @@ module predstereo_regs #(
 );
 
   localparam [31:0] ID = 32'h5053_5452;  // "PSTR"
+
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (TEXTURE < 0 || TEXTURE > 1) begin : g_bad_texture
+      predstereo_parameter_error_TEXTURE_must_be_0_or_1 u_error ();
+    end
+  endgenerate
 
   // Word addresses (paddr[11:2]) of SPEC section 5.
   // BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit
@@ -71,6 +80,9 @@ module predstereo_regs #(
   localparam [9:0] WORD_CONF_NODE_LAST   = 10'd158;
   localparam [9:0] WORD_CONF_LEAF_FIRST  = 10'd160;  // 0x280, 32 words, RW
   localparam [9:0] WORD_CONF_LEAF_LAST   = 10'd191;
+  localparam [9:0] WORD_FEATURE5         = 10'd16;  // 0x040 RO
+  localparam [9:0] WORD_FEATURE6         = 10'd17;  // 0x044 RO
+  localparam [9:0] WORD_CAPS             = 10'd18;  // 0x048 RO
   // END regmap
 
   // Reset images of the tree registers, read from the init files.
@@ -99,7 +111,7 @@ module predstereo_regs #(
   reg [31:0] frame_count_q;
   reg [17:0] result_q;
   reg [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] pixels_q;
-  reg [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0] features_q;
+  reg [(4+2*TEXTURE)*`PREDSTEREO_FEATURE_WIDTH-1:0] features_q;
 
   // ------------------------------------------------------------ decoding
   wire       access  = psel && penable;
@@ -112,7 +124,8 @@ module predstereo_regs #(
   wire in_sel_leaf  = aligned && (word >= WORD_SEL_LEAF_FIRST)  && (word <= WORD_SEL_LEAF_LAST);
   wire in_conf_node = aligned && (word >= WORD_CONF_NODE_FIRST) && (word <= WORD_CONF_NODE_LAST);
   wire in_conf_leaf = aligned && (word >= WORD_CONF_LEAF_FIRST) && (word <= WORD_CONF_LEAF_LAST);
-  wire mapped       = in_regs || in_sel_node || in_sel_leaf || in_conf_node || in_conf_leaf;
+  wire in_texture   = (TEXTURE != 0) && aligned && (word >= WORD_FEATURE5) && (word <= WORD_CAPS);
+  wire mapped       = in_regs || in_sel_node || in_sel_leaf || in_conf_node || in_conf_leaf || in_texture;
 
   wire [4:0] slot = word[4:0];  // index within a 32-word tree bank
 
@@ -166,7 +179,7 @@ module predstereo_regs #(
       frame_count_q <= 32'd0;
       result_q      <= 18'd0;
       pixels_q      <= 24'd0;
-      features_q    <= 80'd0;
+      features_q    <= {((4+2*TEXTURE)*`PREDSTEREO_FEATURE_WIDTH){1'b0}};
     end else begin
       ready_q    <= result_valid || (ready_q && !clear_ready);
       proto_q    <= (result_valid && result_proto_error) || (proto_q && !clear_proto);
@@ -213,31 +226,46 @@ module predstereo_regs #(
   endgenerate
 
   // ---------------------------------------------------------------- reads
+  // Section 8's registers are ORed in beside the others, so a TEXTURE = 0
+  // build keeps exactly the paper's read multiplexer.
+  reg  [`PREDSTEREO_APB_DATA_WIDTH-1:0] section5_rdata;
+  wire [`PREDSTEREO_APB_DATA_WIDTH-1:0] texture_rdata;  // FEATURE5, FEATURE6 or CAPS
+  generate
+    if (TEXTURE != 0) begin : g_texture_read
+      assign texture_rdata = !(access && in_texture)   ? 32'd0 :
+                             (word == WORD_FEATURE5) ? {12'd0, features_q[4*20 +: 20]} :
+                             (word == WORD_FEATURE6) ? {12'd0, features_q[5*20 +: 20]} :
+                                                       32'd1;  // CAPS bit 0: TEXTURE
+    end else begin : g_paper_read
+      assign texture_rdata = 32'd0;
+    end
+  endgenerate
+  assign prdata = section5_rdata | texture_rdata;
   always @(*) begin
-    prdata = 32'd0;
+    section5_rdata = 32'd0;
     if (access && in_regs) begin
       case (word)
-        WORD_ID:                    prdata = ID;
-        WORD_VERSION:               prdata = VERSION;
-        WORD_CTRL:                  prdata = {30'd0, irq_enable_q, enable_q};
-        WORD_STATUS:                prdata = {28'd0, overflow_q, proto_q, busy, ready_q};
-        WORD_CONF_MIN:              prdata = {24'd0, conf_min_q};
-        WORD_FRAME_COUNT:           prdata = frame_count_q;
-        WORD_RESULT:                prdata = {14'd0, result_q};
-        WORD_PIXELS:                prdata = {8'd0, pixels_q};
-        WORD_FEATURE_FIRST:         prdata = {12'd0, features_q[0*20 +: 20]};
-        WORD_FEATURE_FIRST + 10'd1: prdata = {12'd0, features_q[1*20 +: 20]};
-        WORD_FEATURE_FIRST + 10'd2: prdata = {12'd0, features_q[2*20 +: 20]};
-        default:                    prdata = {12'd0, features_q[3*20 +: 20]};
+        WORD_ID:                    section5_rdata = ID;
+        WORD_VERSION:               section5_rdata = VERSION;
+        WORD_CTRL:                  section5_rdata = {30'd0, irq_enable_q, enable_q};
+        WORD_STATUS:                section5_rdata = {28'd0, overflow_q, proto_q, busy, ready_q};
+        WORD_CONF_MIN:              section5_rdata = {24'd0, conf_min_q};
+        WORD_FRAME_COUNT:           section5_rdata = frame_count_q;
+        WORD_RESULT:                section5_rdata = {14'd0, result_q};
+        WORD_PIXELS:                section5_rdata = {8'd0, pixels_q};
+        WORD_FEATURE_FIRST:         section5_rdata = {12'd0, features_q[0*20 +: 20]};
+        WORD_FEATURE_FIRST + 10'd1: section5_rdata = {12'd0, features_q[1*20 +: 20]};
+        WORD_FEATURE_FIRST + 10'd2: section5_rdata = {12'd0, features_q[2*20 +: 20]};
+        default:                    section5_rdata = {12'd0, features_q[3*20 +: 20]};
       endcase
     end else if (access && in_sel_node) begin
-      prdata = {9'd0, sel_node_q[slot]};
+      section5_rdata = {9'd0, sel_node_q[slot]};
     end else if (access && in_sel_leaf) begin
-      prdata = {31'd0, sel_leaf_q[slot]};
+      section5_rdata = {31'd0, sel_leaf_q[slot]};
     end else if (access && in_conf_node) begin
-      prdata = {9'd0, conf_node_q[slot]};
+      section5_rdata = {9'd0, conf_node_q[slot]};
     end else if (access && in_conf_leaf) begin
-      prdata = {24'd0, conf_leaf_q[slot]};
+      section5_rdata = {24'd0, conf_leaf_q[slot]};
     end
   end
 

@@ -24,7 +24,8 @@ module predstereo_sram_top #(
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
-    parameter         CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem"  // reset image, confidence leaves
+    parameter         CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem", // reset image, confidence leaves
+    parameter integer TEXTURE          = 0                           // 1: the texture features T_L, T_R (SPEC section 8); 0: the paper's block
 ) (
     input  wire                  clk,
     input  wire                  rst,
@@ -119,7 +120,8 @@ module predstereo_sram_top #(
       .SEL_NODES_FILE  (SEL_NODES_FILE),
       .SEL_LEAVES_FILE (SEL_LEAVES_FILE),
       .CONF_NODES_FILE (CONF_NODES_FILE),
-      .CONF_LEAVES_FILE(CONF_LEAVES_FILE)
+      .CONF_LEAVES_FILE(CONF_LEAVES_FILE),
+      .TEXTURE         (TEXTURE)
   ) u_top (
       .clk            (clk),
       .rst            (rst),

@@ -12,6 +12,10 @@
 // registers every wide stage for an FPGA, "AREA" keeps only the registers
 // the function needs and walks the tree with one comparator. Both give the
 // golden model's results; only their latencies differ.
+//
+// TEXTURE = 1 adds SPEC section 8's texture features T_L and T_R (tree
+// slots 5 and 6, registers FEATURE5, FEATURE6 and CAPS); TEXTURE = 0 is
+// the paper's block.
 `default_nettype none
 `include "predstereo_defs.vh"
 
@@ -24,7 +28,8 @@ module predstereo_top #(
     parameter         SEL_NODES_FILE   = "rtl/init/sel_nodes.mem",   // reset image, selection nodes
     parameter         SEL_LEAVES_FILE  = "rtl/init/sel_leaves.mem",  // reset image, selection leaves
     parameter         CONF_NODES_FILE  = "rtl/init/conf_nodes.mem",  // reset image, confidence nodes
-    parameter         CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem"  // reset image, confidence leaves
+    parameter         CONF_LEAVES_FILE = "rtl/init/conf_leaves.mem", // reset image, confidence leaves
+    parameter integer TEXTURE          = 0                           // 1: the texture features T_L, T_R (SPEC section 8); 0: the paper's block
 ) (
     input  wire          clk,
     input  wire          rst,
@@ -50,6 +55,13 @@ module predstereo_top #(
     output wire          result_error,
     output wire          irq
 );
+
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (TEXTURE < 0 || TEXTURE > 1) begin : g_bad_texture
+      predstereo_parameter_error_TEXTURE_must_be_0_or_1 u_error ();
+    end
+  endgenerate
 
   wire        soft_reset;
   wire [`PREDSTEREO_CONF_WIDTH-1:0] conf_min;
@@ -107,7 +119,7 @@ module predstereo_top #(
 
   // ------------------------------------------------------------ features
   wire        feat_valid, dp_busy, proto_error, overflow;
-  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_l, brightness_r, dark_r;
+  wire [`PREDSTEREO_FEATURE_WIDTH-1:0] brightness_l, dark_l, brightness_r, dark_r, texture_l, texture_r;
   wire [`PREDSTEREO_PIXEL_COUNT_WIDTH-1:0] pixels;
 
   predstereo_datapath #(
@@ -115,7 +127,8 @@ module predstereo_top #(
       .SQUARER    (SQUARER),
       .ROM_FILE   (ROM_FILE),
       .PIXEL_WIDTH(24),
-      .TREE_PIPE  (TREE_PIPE)
+      .TREE_PIPE  (TREE_PIPE),
+      .TEXTURE    (TEXTURE)
   ) u_datapath (
       .clk              (clk),
       .rst              (block_reset_q),
@@ -129,18 +142,33 @@ module predstereo_top #(
       .feat_dark_l      (dark_l),
       .feat_brightness_r(brightness_r),
       .feat_dark_r      (dark_r),
+      .feat_texture_l   (texture_l),
+      .feat_texture_r   (texture_r),
       .feat_pixels      (pixels),
       .feat_proto_error (proto_error),
       .feat_overflow    (overflow)
   );
 
   // ----------------------------------------------------------- predictor
-  wire [`PREDSTEREO_FEATURES_BUS_WIDTH-1:0] features = {dark_r, brightness_r, dark_l, brightness_l};
+  localparam integer FEATURES = 4 + 2 * TEXTURE;
+  wire [FEATURES*`PREDSTEREO_FEATURE_WIDTH-1:0] features;
+  generate
+    if (TEXTURE != 0) begin : g_texture_features
+      assign features = {texture_r, texture_l, dark_r, brightness_r, dark_l, brightness_l};
+    end else begin : g_paper_features
+      assign features = {dark_r, brightness_r, dark_l, brightness_l};
+      // A TEXTURE = 0 datapath gives 0 for both.
+      /* verilator lint_off UNUSEDSIGNAL */
+      wire unused_texture = ^{texture_l, texture_r};
+      /* verilator lint_on UNUSEDSIGNAL */
+    end
+  endgenerate
   wire        pred_busy, pred_valid, label, low_conf;
   wire [`PREDSTEREO_CONF_WIDTH-1:0] confidence;
 
   predstereo_predictor #(
-      .TREE(TREE)
+      .TREE    (TREE),
+      .FEATURES(FEATURES)
   ) u_predictor (
       .clk        (clk),
       .rst        (block_reset_q),
@@ -173,7 +201,8 @@ module predstereo_top #(
       .SEL_NODES_FILE  (SEL_NODES_FILE),
       .SEL_LEAVES_FILE (SEL_LEAVES_FILE),
       .CONF_NODES_FILE (CONF_NODES_FILE),
-      .CONF_LEAVES_FILE(CONF_LEAVES_FILE)
+      .CONF_LEAVES_FILE(CONF_LEAVES_FILE),
+      .TEXTURE         (TEXTURE)
   ) u_regs (
       .clk               (clk),
       .rst               (rst),

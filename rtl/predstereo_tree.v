@@ -2,7 +2,9 @@
 // The depth-5 decision tree of SPEC section 4, as the paper builds it: 31
 // node comparators working in parallel feed a multiplexer tree that picks
 // one of 32 leaves. Node slots are in heap order (children of i at 2i+1 and
-// 2i+2); go left when x[feature] <= threshold. Features 5..7 read as 0.
+// 2i+2); go left when x[feature] <= threshold. Feature 4 is the label;
+// with FEATURES = 6, features 5 and 6 are the bus's last two (T_L, T_R);
+// the rest read as 0.
 //
 // It holds two banks and runs one pass on either, as a pipeline of
 // LATENCY = 4 + (levels PIPE_MASK registers) stages, 9 by default (the
@@ -17,7 +19,8 @@
 module predstereo_tree #(
     parameter integer FEATURE_WIDTH = 20,  // width of features 0..3 and of a threshold
     parameter integer LEAF_WIDTH    = 8,   // width of a leaf value
-    parameter [15:0]  PIPE_MASK     = 16'h001F  // bit d set: register the multiplexer level that picks depth d's subtrees (0 = the root)
+    parameter [15:0]  PIPE_MASK     = 16'h001F,  // bit d set: register the multiplexer level that picks depth d's subtrees (0 = the root)
+    parameter integer FEATURES      = 4          // features on the bus: 4 (B_L, K_L, B_R, K_R) or 6 (and T_L, T_R as 5, 6)
 ) (
     input  wire                             clk,
     input  wire                             load,        // capture, in the next clock, the bank `bank` selects
@@ -26,7 +29,7 @@ module predstereo_tree #(
     input  wire [32*LEAF_WIDTH-1:0]         leaves_0,
     input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes_1,
     input  wire [32*LEAF_WIDTH-1:0]         leaves_1,
-    input  wire [4*FEATURE_WIDTH-1:0]       features,    // B_L, K_L, B_R, K_R
+    input  wire [FEATURES*FEATURE_WIDTH-1:0] features,   // B_L, K_L, B_R, K_R (, T_L, T_R)
     input  wire                             label,       // feature 4
     output wire [4:0]                       leaf_index,
     output wire [LEAF_WIDTH-1:0]            leaf_value
@@ -44,17 +47,22 @@ module predstereo_tree #(
       // The tree has five multiplexer levels, depths 0 to 4.
       predstereo_parameter_error_PIPE_MASK_must_name_levels_0_to_4 u_error ();
     end
+    if (FEATURES != 4 && FEATURES != 6) begin : g_bad_3
+      predstereo_parameter_error_FEATURES_must_be_4_or_6 u_error ();
+    end
   endgenerate
 
   localparam integer NODE_WIDTH = 3 + FEATURE_WIDTH;
 
   // ------------------------------------------------ stage 1: bank capture
-  // Each node's feature number is captured decoded, one-hot over features
-  // 0..4 (all zero for 5..7, which read as 0): stage 2 is then an AND-OR of
-  // five sources, two LUT levels, and the decoders sit before the bank
-  // multiplexer, on the quiet register side.
-  function [4:0] one_hot(input [2:0] feature);
-    one_hot = (feature <= 3'd4) ? (5'd1 << feature) : 5'd0;
+  // Each node's feature number is captured decoded, one-hot over the
+  // SELECTS slots that read something (all zero for the rest, which read
+  // as 0): stage 2 is then an AND-OR of those sources, two LUT levels,
+  // and the decoders sit before the bank multiplexer, on the quiet
+  // register side.
+  localparam integer SELECTS = FEATURES + 1;  // the features and the label
+  function [SELECTS-1:0] one_hot(input [2:0] feature);
+    one_hot = ({29'd0, feature} < SELECTS) ? ({{(SELECTS-1){1'b0}}, 1'b1} << feature) : {SELECTS{1'b0}};
   endfunction
 
   // `load` and `bank` are registered here in COPIES copies, each steering
@@ -84,7 +92,7 @@ module predstereo_tree #(
   endgenerate
 
   reg [31*FEATURE_WIDTH-1:0] thresholds_q;
-  reg [31*5-1:0]             selects_q;
+  reg [31*SELECTS-1:0]       selects_q;
   reg [32*LEAF_WIDTH-1:0]    leaves_q;
   integer j;
   always @(posedge clk) begin
@@ -98,9 +106,9 @@ module predstereo_tree #(
 
   // ---------------------------- stages 2 to 4: operands, comparators
   localparam integer FEATURE_COPIES = 4;  // one per 8 nodes
-  wire [FEATURE_COPIES*4*FEATURE_WIDTH-1:0] features_q;
+  wire [FEATURE_COPIES*FEATURES*FEATURE_WIDTH-1:0] features_q;
   predstereo_copies #(
-      .WIDTH (4 * FEATURE_WIDTH),
+      .WIDTH (FEATURES * FEATURE_WIDTH),
       .COPIES(FEATURE_COPIES)
   ) u_feature_copies (
       .clk(clk),
@@ -113,24 +121,37 @@ module predstereo_tree #(
   genvar i;
   generate
     for (i = 0; i < 31; i = i + 1) begin : g_node
-      wire [4:0] select_0 = one_hot(nodes_0[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
-      wire [4:0] select_1 = one_hot(nodes_1[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
+      wire [SELECTS-1:0] select_0 = one_hot(nodes_0[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
+      wire [SELECTS-1:0] select_1 = one_hot(nodes_1[i*NODE_WIDTH + FEATURE_WIDTH +: 3]);
       always @(posedge clk) begin
         if (load_q[i/NODES_PER_COPY]) begin
-          selects_q[i*5 +: 5] <= bank_q[i/NODES_PER_COPY] ? select_1 : select_0;
+          selects_q[i*SELECTS +: SELECTS] <= bank_q[i/NODES_PER_COPY] ? select_1 : select_0;
           thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH] <= bank_q[i/NODES_PER_COPY] ? nodes_1[i*NODE_WIDTH +: FEATURE_WIDTH]
                                                                         : nodes_0[i*NODE_WIDTH +: FEATURE_WIDTH];
         end
       end
 
-      wire [4:0]               select    = selects_q[i*5 +: 5];
+      wire [SELECTS-1:0]       select    = selects_q[i*SELECTS +: SELECTS];
       wire [FEATURE_WIDTH-1:0] threshold = thresholds_q[i*FEATURE_WIDTH +: FEATURE_WIDTH];
-      wire [4*FEATURE_WIDTH-1:0] node_features = features_q[(i/8)*4*FEATURE_WIDTH +: 4*FEATURE_WIDTH];
+      wire [FEATURES*FEATURE_WIDTH-1:0] node_features = features_q[(i/8)*FEATURES*FEATURE_WIDTH +: FEATURES*FEATURE_WIDTH];
       // The five-way AND-OR is ten inputs a bit: two LUT levels with a
       // route between them, after the 20-way fan-out of each select bit,
       // did not fit a clock. Each half is one 4-input LUT (the label side
       // five inputs, on bit 0 only), and the OR one LUT more.
       reg  [FEATURE_WIDTH-1:0] low_half_q, high_half_q, operand_q;
+      // FEATURES = 6: T_L and T_R are a third half, one 4-input LUT a bit
+      // as well, and the OR takes three inputs.
+      wire [FEATURE_WIDTH-1:0] texture_half;
+      if (FEATURES == 6) begin : g_texture_half
+        reg [FEATURE_WIDTH-1:0] texture_half_q;
+        always @(posedge clk) begin
+          texture_half_q <= ({FEATURE_WIDTH{select[5]}} & node_features[4*FEATURE_WIDTH +: FEATURE_WIDTH]) |
+                            ({FEATURE_WIDTH{select[6]}} & node_features[5*FEATURE_WIDTH +: FEATURE_WIDTH]);
+        end
+        assign texture_half = texture_half_q;
+      end else begin : g_paper_half
+        assign texture_half = {FEATURE_WIDTH{1'b0}};
+      end
       // operand > threshold is the borrow of threshold - operand: taking it
       // straight from the carry chain's last sum bit spares a LUT level.
       wire [FEATURE_WIDTH:0]   difference = {1'b0, threshold} - {1'b0, operand_q};
@@ -140,7 +161,7 @@ module predstereo_tree #(
         high_half_q <= ({FEATURE_WIDTH{select[2]}} & node_features[2*FEATURE_WIDTH +: FEATURE_WIDTH]) |
                        ({FEATURE_WIDTH{select[3]}} & node_features[3*FEATURE_WIDTH +: FEATURE_WIDTH]) |
                        {{(FEATURE_WIDTH-1){1'b0}}, select[4] & label};
-        operand_q     <= low_half_q | high_half_q;
+        operand_q     <= low_half_q | high_half_q | texture_half;
         go_right_q[i] <= difference[FEATURE_WIDTH];
       end
     end

@@ -8,7 +8,8 @@
 // well inside SPEC section 6's latency budget.
 //
 // Node slots are in heap order (children of i at 2i+1 and 2i+2); go left
-// when x[feature] <= threshold; features 5..7 read as 0.
+// when x[feature] <= threshold. Feature 4 is the label; with FEATURES = 6,
+// features 5 and 6 are the bus's last two (T_L, T_R); the rest read as 0.
 //
 // Timing: `start` in clock s (with `bank`) visits depth d in clock
 // s + 1 + d, reading that node word as the bank holds it in that clock,
@@ -19,7 +20,8 @@
 
 module predstereo_tree_walk #(
     parameter integer FEATURE_WIDTH = 20,  // width of features 0..3 and of a threshold
-    parameter integer LEAF_WIDTH    = 8    // width of a leaf value
+    parameter integer LEAF_WIDTH    = 8,   // width of a leaf value
+    parameter integer FEATURES      = 4    // features on the bus: 4 (B_L, K_L, B_R, K_R) or 6 (and T_L, T_R as 5, 6)
 ) (
     input  wire                             clk,
     input  wire                             rst,
@@ -29,15 +31,31 @@ module predstereo_tree_walk #(
     input  wire [32*LEAF_WIDTH-1:0]         leaves_0,
     input  wire [31*(3+FEATURE_WIDTH)-1:0]  nodes_1,
     input  wire [32*LEAF_WIDTH-1:0]         leaves_1,
-    input  wire [4*FEATURE_WIDTH-1:0]       features,    // B_L, K_L, B_R, K_R
+    input  wire [FEATURES*FEATURE_WIDTH-1:0] features,   // B_L, K_L, B_R, K_R (, T_L, T_R)
     input  wire                             label,       // feature 4
     output wire                             done,
     output wire [4:0]                       leaf_index,
     output wire [LEAF_WIDTH-1:0]            leaf_value
 );
 
+  // Parameter contract: an illegal value names its rule in an unknown module, which stops every tool.
+  generate
+    if (FEATURES != 4 && FEATURES != 6) begin : g_bad_features
+      predstereo_parameter_error_FEATURES_must_be_4_or_6 u_error ();
+    end
+  endgenerate
+
   localparam integer NODE_WIDTH = 3 + FEATURE_WIDTH;
   localparam integer DEPTH      = 5;
+  // The bus padded to slots 5 and 6, zero without the texture.
+  wire [6*FEATURE_WIDTH-1:0] slot_features;
+  generate
+    if (FEATURES == 6) begin : g_texture_slots
+      assign slot_features = features;
+    end else begin : g_paper_slots
+      assign slot_features = {{(2*FEATURE_WIDTH){1'b0}}, features[0 +: 4*FEATURE_WIDTH]};
+    end
+  endgenerate
 
   reg                  walking_q;
   reg                  done_q;
@@ -56,11 +74,13 @@ module predstereo_tree_walk #(
   reg [FEATURE_WIDTH-1:0] operand;
   always @(*) begin
     case (feature)
-      3'd0:    operand = features[0*FEATURE_WIDTH +: FEATURE_WIDTH];
-      3'd1:    operand = features[1*FEATURE_WIDTH +: FEATURE_WIDTH];
-      3'd2:    operand = features[2*FEATURE_WIDTH +: FEATURE_WIDTH];
-      3'd3:    operand = features[3*FEATURE_WIDTH +: FEATURE_WIDTH];
+      3'd0:    operand = slot_features[0*FEATURE_WIDTH +: FEATURE_WIDTH];
+      3'd1:    operand = slot_features[1*FEATURE_WIDTH +: FEATURE_WIDTH];
+      3'd2:    operand = slot_features[2*FEATURE_WIDTH +: FEATURE_WIDTH];
+      3'd3:    operand = slot_features[3*FEATURE_WIDTH +: FEATURE_WIDTH];
       3'd4:    operand = {{(FEATURE_WIDTH-1){1'b0}}, label};
+      3'd5:    operand = slot_features[4*FEATURE_WIDTH +: FEATURE_WIDTH];
+      3'd6:    operand = slot_features[5*FEATURE_WIDTH +: FEATURE_WIDTH];
       default: operand = {FEATURE_WIDTH{1'b0}};
     endcase
   end

@@ -20,11 +20,13 @@ PROFILES = ("SPEED", "AREA")
 FRONTS = ("stream", "sram")
 
 
-def top_parameters(squarer: str = "SERIAL", profile: str = "SPEED") -> dict[str, object]:
-    """predstereo_top's parameters for a squarer and a profile, with the shipped tree files."""
+def top_parameters(squarer: str = "SERIAL", profile: str = "SPEED", texture: int = 0) -> dict[str, object]:
+    """predstereo_top's parameters for a squarer, a profile and TEXTURE, with the shipped tree files."""
     if profile not in PROFILES:
         raise InputError(f"unknown profile {profile!r}: choose one of {', '.join(PROFILES)}")
-    params: dict[str, object] = {"PROFILE": profile, "SQUARER": squarer}
+    if texture not in (0, 1):
+        raise InputError(f"TEXTURE must be 0 or 1, not {texture}")
+    params: dict[str, object] = {"PROFILE": profile, "SQUARER": squarer, "TEXTURE": texture}
     if squarer == "LUT":
         params["ROM_FILE"] = str(PRODUCT_MEM)
     for name in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves"):
@@ -52,8 +54,8 @@ def reader_first_beat(read_latency: int, issue_ahead: int) -> int:
 
 
 def sram_top_parameters(squarer: str = "SERIAL", profile: str = "SPEED", latency: int = SRAM_READ_LATENCY,
-                        addr_width: int = SRAM_ADDR_WIDTH) -> dict[str, object]:
+                        addr_width: int = SRAM_ADDR_WIDTH, texture: int = 0) -> dict[str, object]:
     """predstereo_sram_top's parameters: predstereo_top's, and the SRAM's read latency and address width."""
     if latency not in (1, 2):
         raise InputError(f"READ_LATENCY must be 1 or 2, not {latency}")
-    return {**top_parameters(squarer, profile), "READ_LATENCY": latency, "ADDR_WIDTH": addr_width}
+    return {**top_parameters(squarer, profile, texture), "READ_LATENCY": latency, "ADDR_WIDTH": addr_width}

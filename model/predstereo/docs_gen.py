@@ -33,6 +33,7 @@ ROOT = REPO_ROOT
 PROG = "python -m predstereo.docs_gen"
 # The flow that writes each report, for the message when one is missing.
 WRITERS = {"fpga.json": "make fpga", "area.json": "make area", "bench.json": "make bench",
+           "texture_decision.json": "python -m predstereo.training.texture_choice",
            "coverage.json": "make coverage", "mutation.json": "make mutation", "gls.json": "make gls"}
 PAPER_AREA_UM2 = 2859      # the paper's Table 4: the block at TSMC 16 nm
 SKY130_NM = 130            # sky130's drawn feature size, for the ideal (16/L)^2 scaling
@@ -47,6 +48,8 @@ BUILD_LABELS = {
     "LUT": "speed profile, SQUARER LUT (table in block RAM)",
     "SRAM reader": "SRAM reader alone (ring form, READ_LATENCY 1)",
     "SRAM front end, speed profile": "predstereo_sram_top, speed profile, READ_LATENCY 1",
+    "texture": "speed profile, TEXTURE 1 (SPEC section 8)",
+    "texture, area profile": "area profile, TEXTURE 1",
 }
 # The other builds the README names, and how.
 README_BUILDS = {"area profile": "area profile", "MUL": "MUL", "LUT": "LUT"}
@@ -338,6 +341,31 @@ def area_summary_block(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
+AREA_TEXTURE = "whole block, area profile, texture"
+SPEED_TEXTURE = "whole block, speed profile, texture"
+TEXTURE_AREA_TARGET = 215_000  # issue 30: the TEXTURE = 1 area profile, sky130_fd_sc_hd
+
+
+def texture_choice_block(inputs: Inputs) -> str:
+    """The TEXTURE default: the held-out comparison and what the texture costs."""
+    d = inputs.report("texture_decision.json")
+    area = inputs.report("area.json")
+    small, small_t = area[AREA_PROFILE]["sky130_hd_um2"], area[AREA_TEXTURE]["sky130_hd_um2"]
+    fast, fast_t = area[SPEED_PROFILE]["sky130_hd_um2"], area[SPEED_TEXTURE]["sky130_hd_um2"]
+    rule = "more" if d["texture_better"] else "no more"
+    lines = [
+        f"* Held out by scene family ({d['families']} families, each family's mean 3-pixel error once): the paper's "
+        f"four features {d['paper_family_mean']:.2f} %, the six with texture {d['texture_family_mean']:.2f} %; the "
+        f"texture lowers the error by **{d['gain']:.2f} ± {d['gain_stderr']:.2f}** points (standard error of the "
+        f"paired difference), {rule} than its standard error. It is better on {d['families_better']} families and "
+        f"worse on {d['families_worse']}.",
+        f"* Cost, sky130_fd_sc_hd: area profile {whole(small)} → **{whole(small_t)} µm²** "
+        f"({100 * (small_t / small - 1):+.1f} %; the target is {whole(TEXTURE_AREA_TARGET)}), speed profile "
+        f"{whole(fast)} → {whole(fast_t)} µm² ({100 * (fast_t / fast - 1):+.1f} %).",
+    ]
+    return "\n".join(lines)
+
+
 # ------------------------------------------------------------- bench flow
 def ms(clocks: float, fmax: float | None) -> str:
     return "–" if not fmax else f"{1000 * clocks / (fmax * 1e6):.3f}"
@@ -556,6 +584,7 @@ BLOCKS = (
     Block("coverage", "docs/VERIFICATION.md", "reports/coverage.json", coverage_block),
     Block("mutation", "docs/VERIFICATION.md", "reports/mutation.json", mutation_block),
     Block("numbers", "README.md", "reports/*.json and formal/*.sby", readme_block),
+    Block("texture choice", "docs/ARCHITECTURE.md", "reports/texture_decision.json and reports/area.json", texture_choice_block),
 )
 
 

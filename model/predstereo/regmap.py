@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Register map of SPEC sections 5 and 7: the one source of the addresses.
+"""Register map of SPEC sections 5, 7 and 8: the one source of the addresses.
 
 REGISTERS lists section 5's in SPEC order; SRAM_REGISTERS lists what
 predstereo_sram_top adds (section 7's table, in its order: three new registers,
-then the new bits of CTRL and STATUS). The benches, the CLI and the docs read the
+then the new bits of CTRL and STATUS); TEXTURE_REGISTERS those of a TEXTURE = 1
+build (section 8). The benches, the CLI and the docs read the
 constants below; rtl/predstereo_regs.v's address decode and docs/REGISTERS.md's
 table are generated from REGISTERS (`python -m predstereo.regmap_gen`), and a
 test fails when either differs from what it would generate; likewise
@@ -48,7 +49,13 @@ SRAM_REGISTERS: Final = (
     Register("CTRL", 0x008, "RW", "bit3 start (self-clearing), as well as a `frame_start` input pin"),
     Register("STATUS", 0x00C, "RO / W1C", "bit4 reader busy (RO), bit5 start ignored while busy (W1C)"),
 )
-_ADDRESS = {r.name: r.address for r in REGISTERS + SRAM_REGISTERS}
+# A TEXTURE = 1 build's additions (SPEC section 8); a TEXTURE = 0 build leaves them unmapped.
+TEXTURE_REGISTERS: Final = (
+    Register("FEATURE5", 0x040, "RO", "last frame's T_L (8.12 fixed point)"),
+    Register("FEATURE6", 0x044, "RO", "last frame's T_R"),
+    Register("CAPS", 0x048, "RO", "bit0 TEXTURE (1); unmapped in a TEXTURE = 0 build, which answers PSLVERR and reads 0"),
+)
+_ADDRESS = {r.name: r.address for r in REGISTERS + SRAM_REGISTERS + TEXTURE_REGISTERS}
 
 ID: Final = _ADDRESS["ID"]
 VERSION: Final = _ADDRESS["VERSION"]
@@ -66,6 +73,10 @@ CONF_LEAF: Final = _ADDRESS["CONF_LEAF"]
 SRAM_LEFT_BASE: Final = _ADDRESS["SRAM_LEFT_BASE"]
 SRAM_RIGHT_BASE: Final = _ADDRESS["SRAM_RIGHT_BASE"]
 SRAM_LINES: Final = _ADDRESS["SRAM_LINES"]
+FEATURE5: Final = _ADDRESS["FEATURE5"]
+FEATURE6: Final = _ADDRESS["FEATURE6"]
+CAPS: Final = _ADDRESS["CAPS"]
+CAPS_TEXTURE: Final = 1 << 0
 
 ID_VALUE: Final = 0x50535452  # "PSTR"
 VERSION_VALUE: Final = 0x00010000  # 0.1.0 as {major[31:24], minor[23:16], patch[15:0]}
@@ -96,9 +107,11 @@ def decode_result(word: int) -> dict[str, int | bool]:
     }
 
 
-def mapped_addresses(sram: bool = False) -> list[int]:
-    """Every mapped word address of predstereo_top, or of predstereo_sram_top with `sram`."""
+def mapped_addresses(sram: bool = False, texture: bool = False) -> list[int]:
+    """Every mapped word address of predstereo_top, or of predstereo_sram_top with `sram`, in a TEXTURE = 1 build
+    with `texture`."""
     extra = [r.address for r in SRAM_REGISTERS if r.address not in _SECTION5] if sram else []
+    extra += [r.address for r in TEXTURE_REGISTERS] if texture else []
     return sorted([r.address + 4 * i for r in REGISTERS for i in range(r.count)] + extra)
 
 

@@ -6,7 +6,7 @@
 
 Each target file holds the generated text between a BEGIN and an END marker line;
 everything outside the markers is left alone. The docs tables go into docs/REGISTERS.md
-and docs/INTERFACE.md (the contract), the same two tables with the same markers in each.
+and docs/INTERFACE.md (the contract), the same three tables with the same markers in each.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 
 from .errors import InputError
 from .paths import REPO_ROOT
-from .regmap import REGISTERS, SRAM_REGISTERS, Register
+from .regmap import REGISTERS, SRAM_REGISTERS, TEXTURE_REGISTERS, Register
 
 RTL_FILE = REPO_ROOT / "rtl" / "predstereo_regs.v"
 SRAM_RTL_FILE = REPO_ROOT / "rtl" / "predstereo_sram_regs.v"
@@ -27,6 +27,9 @@ RTL_MARKERS = ("  // BEGIN regmap: generated from model/predstereo/regmap.py (py
                "  // END regmap")
 DOC_MARKERS = ("<!-- BEGIN regmap: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
                "<!-- END regmap -->")
+TEXTURE_DOC_MARKERS = ("<!-- BEGIN regmap texture: generated from model/predstereo/regmap.py "
+                       "(python -m predstereo.regmap_gen); do not edit -->",
+                       "<!-- END regmap texture -->")
 SRAM_DOC_MARKERS = ("<!-- BEGIN regmap sram: generated from model/predstereo/regmap.py (python -m predstereo.regmap_gen); do not edit -->",
                     "<!-- END regmap sram -->")
 WORD_BITS = 10  # paddr[11:2]
@@ -84,6 +87,15 @@ def generated_text(path: Path, markers: tuple[str, str]) -> str:
     return inner.removeprefix("\n").removesuffix("\n")
 
 
+def regs_rtl_block() -> str:
+    """predstereo_regs.v decodes section 5's registers and, in a TEXTURE = 1 build, section 8's."""
+    return rtl_block(REGISTERS + TEXTURE_REGISTERS)
+
+
+def texture_doc_block() -> str:
+    return doc_block(TEXTURE_REGISTERS)
+
+
 def sram_rtl_block() -> str:
     return rtl_block(SRAM_REGISTERS)
 
@@ -92,11 +104,13 @@ def sram_doc_block() -> str:
     return doc_block(SRAM_REGISTERS)
 
 
-TARGETS = ((RTL_FILE, RTL_MARKERS, rtl_block), (DOC_FILE, DOC_MARKERS, doc_block),
+TARGETS = ((RTL_FILE, RTL_MARKERS, regs_rtl_block), (DOC_FILE, DOC_MARKERS, doc_block),
            (SRAM_RTL_FILE, RTL_MARKERS, sram_rtl_block),
            (DOC_FILE, SRAM_DOC_MARKERS, sram_doc_block),
+           (DOC_FILE, TEXTURE_DOC_MARKERS, texture_doc_block),
            (INTERFACE_FILE, DOC_MARKERS, doc_block),
-           (INTERFACE_FILE, SRAM_DOC_MARKERS, sram_doc_block))
+           (INTERFACE_FILE, SRAM_DOC_MARKERS, sram_doc_block),
+           (INTERFACE_FILE, TEXTURE_DOC_MARKERS, texture_doc_block))
 
 
 def stale() -> list[Path]:

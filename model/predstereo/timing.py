@@ -43,10 +43,29 @@ FINALISER_PATH = 224
 # rtl/predstereo_finaliser.v: a start taken while idle to `done` (formal/finaliser.sby proves it
 # from any state); the count stage and the feature register make up FINALISER_PATH.
 FINALISER_RUN = FINALISER_PATH - 2
+# The finaliser's divisions: START_GAP clocks apart, QUOTIENT_WIDTH two-clock steps and a done clock each.
+START_GAP = 21
+DIVISION_CLOCKS = 2 * 20 + 1
+# TEXTURE = 1: T_L and T_R are divisions 8 and 9, and T_R's quotient ends the run: the two launch
+# clocks, nine gaps, its division, the result register and done.
+TEXTURE_FINALISER_RUN = 2 + 9 * START_GAP + DIVISION_CLOCKS + 2
+SPEC_TEXTURE_LATENCY = 640  # SPEC section 8: the bound with TEXTURE = 1
 # formal/top_latency.sv: clocks a finished frame can wait on an idle finaliser (its free
 # register, then the handover), past the run ahead of it.
 WAIT_IDLE = 3
 SPEC_LATENCY = 512  # SPEC section 6: result_valid at most this long after the last beat
+
+
+def finaliser_run(texture: int = 0) -> int:
+    return TEXTURE_FINALISER_RUN if texture else FINALISER_RUN
+
+
+def finaliser_path(texture: int = 0) -> int:
+    return finaliser_run(texture) + FINALISER_PATH - FINALISER_RUN
+
+
+def spec_latency(texture: int = 0) -> int:
+    return SPEC_TEXTURE_LATENCY if texture else SPEC_LATENCY
 # Registers a SPEED build adds on that path: the beat and line registers, and the
 # accumulators' gate and addend stages.
 SPEED_STAGES = 4
@@ -74,6 +93,16 @@ def default_tree_pipe(profile: str) -> int:
     return 0x0020 if profile == "AREA" else 0x003E
 
 
+def default_step_pipe(profile: str) -> int:
+    """STEP_PIPE's default in rtl/predstereo_datapath.v: the speed profile registers the grey levels and the steps."""
+    return 0b00 if profile == "AREA" else 0b11
+
+
+def step_latency(profile: str, texture: int) -> int:
+    """Clocks the step trees' stages add ahead of the accumulators in a TEXTURE = 1 build."""
+    return bin(default_step_pipe(profile)).count("1") if texture else 0
+
+
 def default_tree(profile: str) -> str:
     """TREE's default in rtl/predstereo_top.v."""
     return "WALK" if profile == "AREA" else "PARALLEL"
@@ -84,7 +113,7 @@ def predictor_clocks(tree: str) -> int:
     return 2 * WALK_PASS_CLOCKS + 1 if tree == "WALK" else 2 * PARALLEL_PASS_CLOCKS
 
 
-def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int | None = None) -> TopTiming:
+def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int | None = None, texture: int = 0) -> TopTiming:
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}")
     tree = tree or default_tree(profile)
@@ -106,17 +135,17 @@ def top_timing(profile: str = "SPEED", tree: str | None = None, tree_pipe: int |
         selection = (valid - sel_capture - 1,) * (TREE_DEPTH + 1)
         confidence = (valid - conf_capture - 1,) * (TREE_DEPTH + 1)
         conf_min = confidence[0]
-    latency = front_clocks(profile, tree_pipe) + FINALISER_PATH + valid
+    latency = front_clocks(profile, tree_pipe, texture) + finaliser_path(texture) + valid
     return TopTiming(selection, confidence, conf_min, latency)
 
 
-def front_clocks(profile: str = "SPEED", tree_pipe: int | None = None) -> int:
+def front_clocks(profile: str = "SPEED", tree_pipe: int | None = None, texture: int = 0) -> int:
     """Last beat's handshake to its line at the accumulators' gate (formal/top_latency.sv FRONT_CLOCKS)."""
     tree_pipe = default_tree_pipe(profile) if tree_pipe is None else tree_pipe
-    return (SPEED_STAGES if profile == "SPEED" else 0) + tree_latency(tree_pipe)
+    return (SPEED_STAGES if profile == "SPEED" else 0) + tree_latency(tree_pipe) + step_latency(profile, texture)
 
 
-def latency_bound(profile: str = "SPEED") -> int:
+def latency_bound(profile: str = "SPEED", texture: int = 0) -> int:
     """The worst latency formal/top_latency.sby proves: a lone frame's, plus a whole run of the
     frame ahead and the wait after it (WAIT_IDLE, and the handover clock)."""
-    return top_timing(profile).latency + FINALISER_RUN + WAIT_IDLE + 1
+    return top_timing(profile, texture=texture).latency + finaliser_run(texture) + WAIT_IDLE + 1

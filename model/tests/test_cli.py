@@ -13,6 +13,7 @@ from cli_run import predstereo
 from predstereo.builds import reader_first_beat, reader_issue_ahead
 from predstereo.features import pair_features
 from predstereo.imageio import load_rgb
+from predstereo.paths import TEXTURE_INIT_DIR
 from predstereo.reference import float_features
 
 
@@ -106,6 +107,26 @@ def test_sim_matches_the_model(pair: tuple, sim: str) -> None:
     assert report["features"] == list(f.vector())
     beats = -(-30 * 41 // 21)
     assert 0 < report["latency"] <= 512 and report["cycles"] == beats + report["latency"]
+
+
+def test_sim_texture_build_shows_t_beside_the_model(pair: tuple) -> None:
+    """--texture (make sim TEXTURE=1): a TEXTURE = 1 build with the shipped six-feature trees; T_L and T_R from
+    FEATURE5 and FEATURE6 equal the golden model's, CAPS reads 1, and the result is the six-feature tree's."""
+    left_path, right_path, left, right = pair
+    done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--texture", "--json")
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout)
+    assert report["match"] is True and report["caps"] == 1
+    assert report["texture"] == list(pair_features(left, right).texture())
+    assert 0 < report["latency"] <= 640
+
+
+def test_sim_refuses_a_texture_tree_in_a_paper_build(pair: tuple) -> None:
+    """A tree that tests T_L or T_R is not loaded into a TEXTURE = 0 build, which reads CAPS as 0: one line, exit 2."""
+    left_path, right_path, _, _ = pair
+    done = predstereo("sim", "--left", str(left_path), "--right", str(right_path), "--tree", str(TEXTURE_INIT_DIR))
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr[-2000:]
+    assert "CAPS bit 0 is 0" in done.stderr and done.stdout == ""
 
 
 @pytest.mark.parametrize(("sim", "latency"), [("verilator", 2), pytest.param("icarus", 1, marks=pytest.mark.slow)])

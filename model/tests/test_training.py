@@ -319,3 +319,27 @@ def test_run_writes_the_chosen_disparity_and_scores_both(tmp_path: Path) -> None
     assert result["err_a"] < 15  # PSMNet on the half-size pair
     bad = predstereo("run", "--left", str(tmp_path / "l.png"), "--right", str(tmp_path / "r.png"), "--out", str(tmp_path / "x.jpg"))
     assert bad.returncode == 2 and ".png" in bad.stderr
+
+
+def test_texture_decision_pairs_the_families() -> None:
+    """The TEXTURE default's rule: each family's mean error under both sets, paired; the texture wins only when
+    its mean gain exceeds the gain's standard error across families."""
+    from predstereo.training.comparisons import texture_decision
+    from predstereo.training.held_out import Predictions, SetPredictions
+
+    rng = np.random.default_rng(5)
+    table = synthetic_table(rng, 6, 4, lambda s, row: s % 2)
+    families = table.families
+    right, wrong = table.label, 1 - table.label
+
+    def decide(texture_label: np.ndarray) -> dict:
+        sets = {name: SetPredictions(label, {}, {}) for name, label in (("paper", wrong), ("texture", texture_label))}
+        return texture_decision(table, Predictions(sets, []))
+
+    better = decide(right)
+    assert better["texture_better"] and better["families"] == len(set(families.tolist())) and better["families_worse"] == 0
+    gaps = np.array([table.gap[families == f].mean() for f in table.family_names])
+    assert better["gain"] == pytest.approx(gaps.mean())
+    assert better["gain_stderr"] == pytest.approx(gaps.std(ddof=1) / np.sqrt(len(gaps)))
+    same = decide(wrong)
+    assert not same["texture_better"] and same["gain"] == 0

@@ -75,7 +75,7 @@ def test_coverage_record_parsing(tmp_path: Path):
 def test_coverage_of_one_bench(tmp_path: Path):
     """A coverage build of the register-file bench writes data that verilator_coverage merges and this module reads."""
     env = dict(os.environ, **{COVERAGE_ENV: str(tmp_path / "data")})
-    bench = "tb/regs/test_regs.py::test_regs[verilator]"
+    bench = "tb/regs/test_regs.py::test_regs[verilator-0]"
     done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", bench], cwd=REPO_ROOT, env=env,
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stdout[-2000:]

@@ -46,12 +46,21 @@
 `define PREDSTEREO_LATENCY_BOUND_SPEED 480
 `define PREDSTEREO_LATENCY_BOUND_AREA 467
 `define PREDSTEREO_SPEC_LATENCY 512
+// The same with TEXTURE = 1 (SPEC section 8: two more divisions, the step trees' stages).
+`define PREDSTEREO_FINALISER_RUN_TEXTURE 234
+`define PREDSTEREO_FRONT_CLOCKS_SPEED_TEXTURE 11
+`define PREDSTEREO_FRONT_CLOCKS_AREA_TEXTURE 1
+`define PREDSTEREO_LATENCY_BOUND_SPEED_TEXTURE 506
+`define PREDSTEREO_LATENCY_BOUND_AREA_TEXTURE 491
+`define PREDSTEREO_SPEC_LATENCY_TEXTURE 640
 
 // Each knob's default, derived from PROFILE here and nowhere else.
 // The beat and line registers and the staged accumulators (1), or none of them (0).
 `define PREDSTEREO_STAGED(profile) (((profile) == "AREA") ? 0 : 1)
 // Adder-tree levels to register (bit l: level l; 0 = masked bytes, 5 = the sums).
 `define PREDSTEREO_TREE_PIPE(profile) (((profile) == "AREA") ? 16'h0020 : 16'h003E)
+// TEXTURE = 1: the stages ahead of the step trees (bit 0 the grey levels, bit 1 the steps).
+`define PREDSTEREO_STEP_PIPE(profile) (((profile) == "AREA") ? 2'b00 : 2'b11)
 // The decision tree's form: one comparator walking, or the paper's 31 nodes pipelined.
 `define PREDSTEREO_TREE(profile) (((profile) == "AREA") ? "WALK" : "PARALLEL")
 // The SRAM reader's form: 1 a registered issue and a ring of registers, 0 a bypass.

@@ -24,7 +24,7 @@ FULL_SIZE = (375, 1242)
 
 
 def make_tb(dut: object) -> DatapathTB:
-    return DatapathTB(dut, bench_params().get("PIXEL_WIDTH", 24))
+    return DatapathTB(dut, bench_params().get("PIXEL_WIDTH", 24), bool(bench_params().get("TEXTURE", 0)))
 
 
 @cocotb.test(timeout_time=200, timeout_unit="ms")
@@ -199,3 +199,33 @@ def test_datapath_overflow_24_bits() -> None:
     Verilator only: Icarus needs about 1 ms a clock on this design, 80 minutes
     here; the same RTL overflows at 10 bits on both simulators in make test."""
     run("predstereo_datapath", __file__, "verilator", bench_parameters(SQUARER="SERIAL"), testcase=["overflow"])
+
+
+@pytest.mark.parametrize(("sim", "profile"), [
+    *[(sim, "SPEED") for sim in SIMULATORS],
+    ("verilator", "AREA"),
+    pytest.param("icarus", "AREA", marks=pytest.mark.slow),
+])
+def test_datapath_texture(sim: str, profile: str) -> None:
+    """TEXTURE = 1 (SPEC section 8): T_L and T_R bit-exact beside the paper's features, within 640 clocks."""
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE=profile, TEXTURE=1), testcase=REGULAR)
+
+
+@pytest.mark.parametrize(("sim", "profile"), [("verilator", "SPEED"), ("verilator", "AREA")])
+def test_datapath_texture_overflow(sim: str, profile: str) -> None:
+    """The lines an overflow drops add no steps and no pairs."""
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="SERIAL", PROFILE=profile, PIXEL_WIDTH=10, TEXTURE=1),
+        testcase=["overflow"])
+
+
+@pytest.mark.parametrize("squarer", ["LUT", "MUL"])
+def test_datapath_texture_squarers(squarer: str) -> None:
+    """T's divisions end the run whatever the squarer's form."""
+    run("predstereo_datapath", __file__, "verilator", bench_parameters(SQUARER=squarer, TEXTURE=1),
+        testcase=["extreme_frames", "tiny_frames_back_to_back"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sim", SIMULATORS)
+def test_datapath_texture_full_size(sim: str) -> None:
+    run("predstereo_datapath", __file__, sim, bench_parameters(SQUARER="LUT", TEXTURE=1), testcase=["full_size_frames"])

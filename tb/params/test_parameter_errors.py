@@ -49,6 +49,15 @@ BAD = [
     ("predstereo_frame_count", "PIXEL_WIDTH", "5", "PIXEL_WIDTH_must_exceed_COUNT_WIDTH"),
     ("predstereo_frame_sums", "CLEARING", "2", "CLEARING_must_be_0_or_1"),
     ("predstereo_frame_sums", "LINE_WIDTH", "33", "LINE_WIDTH_must_be_1_to_PIXEL_WIDTH_plus_8"),
+    ("predstereo_top", "TEXTURE", "2", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_sram_top", "TEXTURE", "-1", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_datapath", "TEXTURE", "2", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_finaliser", "TEXTURE", "2", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_frame_sums", "TEXTURE", "2", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_regs", "TEXTURE", "2", "TEXTURE_must_be_0_or_1"),
+    ("predstereo_tree", "FEATURES", "5", "FEATURES_must_be_4_or_6"),
+    ("predstereo_tree_walk", "FEATURES", "7", "FEATURES_must_be_4_or_6"),
+    ("predstereo_line_texture", "PIXELS_PER_LINE", "2", "PIXELS_PER_LINE_must_be_at_least_3"),
 ]
 GOOD = [
     ("predstereo_top", {"PROFILE": '"AREA"'}),
@@ -60,10 +69,12 @@ GOOD = [
     ("predstereo_delay", {"DEPTH": "0"}),
     ("predstereo_line_fifo", {"BUFFER": '"BYPASS"', "DEPTH": "1"}),
     ("predstereo_frame_acc", {"CLEARING": "1", "SUMS_LATENCY": "1"}),
+    ("predstereo_top", {"PROFILE": '"AREA"', "TEXTURE": "1"}),
+    ("predstereo_sram_top", {"TEXTURE": "1", "SQUARER": '"MUL"'}),
 ]
 GOOD_IDS = ["area", "speed-walk", "area-parallel-mul", "sram-latency2-wide", "reader-latency2-bypass", "tree-every-level",
             "delay-wire",
-            "fifo-bypass-1", "acc-clearing-late"]
+            "fifo-bypass-1", "acc-clearing-late", "area-texture", "sram-texture-mul"]
 
 
 def iverilog(top: str, params: dict[str, str], out: Path) -> subprocess.CompletedProcess:

@@ -12,7 +12,7 @@ from predstereo.constants import FEATURE_WIDTH
 from predstereo.paths import INIT_DIR
 from predstereo.runners.cocotb_runner import SIMULATORS
 from predstereo.tb.apb import ApbMaster
-from predstereo.tb.common import pack, start_clock_and_reset
+from predstereo.tb.common import bench_params, pack, start_clock_and_reset
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import run
 from predstereo.tb.top import tree_writes
@@ -20,6 +20,11 @@ from predstereo.treefiles import read_tree_files
 
 RESULT_INPUTS = ("result_valid", "result_label", "result_conf", "result_low_conf", "result_proto_error",
                  "result_overflow", "result_pixels", "result_features", "busy")
+
+
+def texture() -> bool:
+    """A TEXTURE = 1 build: six features on the result bus, FEATURE5, FEATURE6 and CAPS mapped."""
+    return bool(int(bench_params().get("TEXTURE", 0)))
 
 
 def tree_register_width(address: int) -> int:
@@ -47,7 +52,7 @@ async def pulse_result(dut: object, proto: bool = False, overflow: bool = False,
     dut.result_proto_error.value = int(proto)
     dut.result_overflow.value = int(overflow)
     dut.result_pixels.value = pixels
-    dut.result_features.value = pack(features, FEATURE_WIDTH)
+    dut.result_features.value = pack(features[: 6 if texture() else 4], FEATURE_WIDTH)
     await FallingEdge(dut.clk)
     dut.result_valid.value = 0
 
@@ -149,7 +154,7 @@ async def soft_reset_keeps_configuration(dut: object) -> None:
 @cocotb.test(timeout_time=20, timeout_unit="ms")
 async def unmapped_addresses_raise_pslverr(dut: object) -> None:
     apb = await setup(dut)
-    mapped = set(regmap.mapped_addresses())
+    mapped = set(regmap.mapped_addresses(texture=texture()))
     for address in range(0, 0x1000, 4):
         data, error = await apb.transfer(address, None)
         assert error == (address not in mapped), f"{address:#05x}: pslverr {error}"
@@ -164,7 +169,29 @@ async def unmapped_addresses_raise_pslverr(dut: object) -> None:
     assert int(np.uint32(await apb.read(regmap.ID))) == regmap.ID_VALUE
 
 
+@cocotb.test(timeout_time=10, timeout_unit="ms")
+async def texture_registers(dut: object) -> None:
+    """SPEC section 8: FEATURE5 and FEATURE6 load with each result and clear at a soft reset; CAPS reads
+    TEXTURE. A TEXTURE = 0 build answers all three with pslverr and 0 (unmapped_addresses_raise_pslverr)."""
+    if not texture():
+        return
+    apb = await setup(dut)
+    assert await apb.read(regmap.CAPS) == regmap.CAPS_TEXTURE
+    assert [await apb.read(a) for a in (regmap.FEATURE5, regmap.FEATURE6)] == [0, 0]
+    top = (1 << FEATURE_WIDTH) - 1
+    await pulse_result(dut, features=(1, 2, 3, 4, top, 12345))
+    assert [await apb.read(a) for a in (regmap.FEATURE5, regmap.FEATURE6)] == [top, 12345]
+    assert [await apb.read(regmap.feature(i)) for i in range(4)] == [1, 2, 3, 4]
+    await apb.write(regmap.FEATURE5, 7)  # read-only: ignored
+    assert await apb.read(regmap.FEATURE5) == top
+    await apb.write(regmap.CTRL, regmap.CTRL_ENABLE | regmap.CTRL_SOFT_RESET)
+    for _ in range(3):
+        await FallingEdge(dut.clk)
+    assert [await apb.read(a) for a in (regmap.FEATURE5, regmap.FEATURE6, regmap.CAPS)] == [0, 0, regmap.CAPS_TEXTURE]
+
+
+@pytest.mark.parametrize("texture", [0, 1])
 @pytest.mark.parametrize("sim", SIMULATORS)
-def test_regs(sim: str) -> None:
+def test_regs(sim: str, texture: int) -> None:
     params = {f"{n.upper()}_FILE": str(INIT_DIR / f"{n}.mem") for n in ("sel_nodes", "sel_leaves", "conf_nodes", "conf_leaves")}
-    run("predstereo_regs", __file__, sim, params)
+    run("predstereo_regs", __file__, sim, {**params, "TEXTURE": texture})

@@ -12,7 +12,8 @@ import pyuvm
 from cocotb.triggers import FallingEdge
 from predstereo import regmap
 from predstereo.builds import reader_first_beat, reader_issue_ahead, sram_top_parameters, top_parameters
-from predstereo.export import confidence_tree, selection_tree
+from predstereo.constants import FEATURE_NAMES, TEXTURE_NAMES
+from predstereo.export import confidence_features_for, confidence_tree, selection_tree
 from predstereo.features import stream_features
 from predstereo.runners.gls import run_gate_level
 from predstereo.stream import Stream, pack_pair
@@ -24,7 +25,7 @@ from predstereo.toolcheck import missing_synth
 from predstereo.treefiles import TreePair
 from pyuvm import uvm_sequence, uvm_test
 from sklearn.tree import DecisionTreeClassifier, DecisionTreeRegressor
-from top_env import FrameItem, RegItem, TopEnv, bench_timing, sram_front, stream_tready
+from top_env import FrameItem, RegItem, TopEnv, bench_timing, sram_front, stream_tready, texture_build
 
 KINDS = ("random", "mixed", "dark", "black", "white")
 # Simulated time a test may take: about 10x the longest (RandomTrafficTest, ~0.2 ms), so a hang
@@ -41,16 +42,28 @@ def random_frame(rng: np.random.Generator, max_pixels: int = 3000) -> Stream:
     return pack_pair(left, right, filler=rng)
 
 
+def frame_vectors(streams: list[Stream]) -> np.ndarray:
+    """Each frame's features as the build's trees see them: the paper's four, and T_L, T_R in a TEXTURE = 1 build."""
+    feats = [stream_features(s)[0] for s in streams]
+    return np.array([f.vector() + (f.texture() if texture_build() else ()) for f in feats], np.int64)
+
+
+def tree_features() -> tuple[str, ...]:
+    return tuple(FEATURE_NAMES) + (tuple(TEXTURE_NAMES) if texture_build() else ())
+
+
 def fitted_tree_pair(rng: np.random.Generator, streams: list[Stream]) -> TreePair:
-    """Trees fitted to these very frames with random labels, so the frames spread over many leaves."""
-    x = np.array([stream_features(s)[0].vector() for s in streams], np.int64)
+    """Trees fitted to these very frames with random labels, so the frames spread over many leaves (with
+    TEXTURE = 1 on all six features, so the trees test T_L and T_R as well)."""
+    x = frame_vectors(streams)
     x = np.concatenate([x, x + rng.integers(-3, 4, x.shape)]).clip(0, (1 << 20) - 1)
     label = rng.integers(0, 2, len(x))
     if label.min() == label.max():
         label[0] ^= 1
     sel = DecisionTreeClassifier(max_depth=5, random_state=int(rng.integers(1000))).fit(x, label)
     conf = DecisionTreeRegressor(max_depth=5, random_state=0).fit(np.column_stack([x, sel.predict(x)]), rng.uniform(0, 100, len(x)))
-    return TreePair(selection_tree(sel), confidence_tree(conf))
+    names = tree_features()
+    return TreePair(selection_tree(sel, features=names), confidence_tree(conf, features=confidence_features_for(names)))
 
 
 class FrameSeq(uvm_sequence):
@@ -152,8 +165,10 @@ class RandomTrafficTest(TopTest):
     def boundary_conf_min(tree: TreePair, streams: list[Stream]) -> int:
         from predstereo.predictor import predict
 
-        x = np.array([stream_features(s)[0].vector() for s in streams])
-        return int(np.median(predict(tree, x).confidence))
+        feats = [stream_features(s)[0] for s in streams]
+        x = np.array([f.vector() for f in feats])
+        texture = np.array([f.texture() for f in feats]) if texture_build() else None
+        return int(np.median(predict(tree, x, texture=texture).confidence))
 
     def check_phase(self) -> None:
         super().check_phase()
@@ -383,13 +398,58 @@ class ControlTest(TopTest):
         await gappy
         await self.env.quiet()
         # 0x030-0x038 are unmapped in predstereo_top alone; predstereo_sram_top maps them (SramControlTest).
-        for address in (*(() if sram_front() else (0x030, 0x038)), 0x03C, 0x0FC, 0x300, 0xFFC, 0x101):
+        # 0x040-0x048 are unmapped in a TEXTURE = 0 build; TextureTest reads them in a TEXTURE = 1 one.
+        texture_words = () if texture_build() else (regmap.FEATURE5, regmap.FEATURE6, regmap.CAPS)
+        for address in (*(() if sram_front() else (0x030, 0x038)), *texture_words, 0x03C, 0x04C, 0x0FC, 0x300, 0xFFC, 0x101):
             item = (await self.registers([(address, None)]))[0]
             assert item.error and item.rdata == 0, f"{address:#05x}: pslverr {item.error}, rdata {item.rdata:#x}"
 
     def check_phase(self) -> None:
         super().check_phase()
         assert len(self.env.scoreboard.outcome.matched) == 3
+
+
+@pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms")
+class TextureTest(TopTest):
+    """Tree slots 5 and 6 (SPEC section 8). The selection root tests T_L and the confidence root T_R,
+    with thresholds between a flat frame's and a noisy one's: a TEXTURE = 1 build must tell them apart
+    (flat: label 0, confidence 20; noisy: label 1, 80) and show the model's T in FEATURE5 and FEATURE6, and
+    CAPS = 1; a TEXTURE = 0 build reads both slots as 0, so every frame goes left (label 0, 20)."""
+
+    async def scenario(self) -> None:
+        rng, _ = bench_rng(81)
+        flat = np.full((20, 40, 3), 90, np.uint8)
+        frames = [pack_pair(flat, flat), pack_pair(random_image(rng, 20, 40, "random"), random_image(rng, 20, 40, "random"))]
+        self.expected_t = [stream_features(f)[0].texture() for f in frames]
+        threshold = (self.expected_t[0][0] + self.expected_t[1][0]) // 2
+        sel = [(regmap.SEL_NODE + 4 * i, (1 << 20) - 1) for i in range(31)]  # below the root: always left
+        sel[0] = (regmap.SEL_NODE, (5 << 20) | threshold)
+        sel += [(regmap.SEL_LEAF + 4 * j, int(j >= 16)) for j in range(32)]
+        conf = [(regmap.CONF_NODE + 4 * i, (1 << 20) - 1) for i in range(31)]
+        conf[0] = (regmap.CONF_NODE, (6 << 20) | threshold)
+        conf += [(regmap.CONF_LEAF + 4 * j, 80 if j >= 16 else 20) for j in range(32)]
+        await self.registers(sel + conf)
+        self.seen: list[tuple[int, int]] = []
+        self.caps: tuple[bool, int] = (False, 0)
+        for frame in frames:
+            await FrameSeq("frame", [frame]).start(self.env.frame_seqr)
+            await self.env.quiet()
+            items = await self.registers([(regmap.FEATURE5, None), (regmap.FEATURE6, None)])
+            self.seen.append((items[0].rdata, items[1].rdata))
+        caps = (await self.registers([(regmap.CAPS, None)]))[0]
+        self.caps = (caps.error, caps.rdata)
+
+    def check_phase(self) -> None:
+        super().check_phase()
+        results = [(m.result.label, m.result.confidence) for m in self.env.scoreboard.outcome.matched]
+        if texture_build():
+            assert self.expected_t[0] < self.expected_t[1], f"the flat frame's T {self.expected_t} is not the lower"
+            assert results == [(0, 20), (1, 80)], f"labels and confidences {results}"
+            assert self.seen == self.expected_t, f"FEATURE5, FEATURE6 {self.seen}, model {self.expected_t}"
+            assert self.caps == (False, regmap.CAPS_TEXTURE), f"CAPS: pslverr, rdata {self.caps}"
+        else:
+            assert results == [(0, 20), (0, 20)], f"slots 5 and 6 must read 0: {results}"
+            assert self.seen == [(0, 0), (0, 0)] and self.caps == (True, 0), f"0x040-0x048 {self.seen}, CAPS {self.caps}"
 
 
 @pyuvm.test(timeout_time=TEST_TIMEOUT_MS, timeout_unit="ms", skip=not sram_front())
@@ -497,6 +557,24 @@ def test_top_area_profile(sim: str) -> None:
 def test_top_speed_profile_serial() -> None:
     """The default build (SPEED, SQUARER SERIAL), as make sim and make fpga build it."""
     run("predstereo_top", __file__, "verilator", top_parameters("SERIAL", "SPEED"))
+
+
+@pytest.mark.parametrize(("sim", "profile"), [
+    ("verilator", "SPEED"),
+    ("verilator", "AREA"),
+    pytest.param("icarus", "SPEED", marks=pytest.mark.slow),
+    pytest.param("icarus", "AREA", marks=pytest.mark.slow),
+])
+def test_top_texture(sim: str, profile: str) -> None:
+    """The whole regression on a TEXTURE = 1 build (SPEC section 8): six-feature trees, FEATURE5, FEATURE6 and CAPS."""
+    run("predstereo_top", __file__, sim, {**top_parameters("SERIAL", profile), "TEXTURE": 1})
+
+
+@pytest.mark.parametrize("sim", ICARUS_SLOW)
+def test_top_sram_texture(sim: str) -> None:
+    """predstereo_sram_top with TEXTURE = 1."""
+    run("predstereo_sram_top", __file__, sim,
+        {**sram_top_parameters("SERIAL", "SPEED", 1, addr_width=12), "TEXTURE": 1, "FRONT": "SRAM"})
 
 
 # predstereo_sram_top: (simulator, READ_LATENCY, profile). ADDR_WIDTH 12 (4,096 lines) holds the

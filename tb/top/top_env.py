@@ -34,7 +34,7 @@ from predstereo.stream import Stream
 from predstereo.tb.apb import ApbMaster
 from predstereo.tb.axis import StreamSource, never_idle, random_idle
 from predstereo.tb.common import bench_params, start_clock_and_reset
-from predstereo.tb.datapath import LATENCY_LIMIT
+from predstereo.tb.datapath import LATENCY_LIMIT, TEXTURE_LATENCY_LIMIT
 from predstereo.tb.sram_front import SramFront
 from predstereo.tb.stimulus import PROTOCOL_ERRORS
 from predstereo.tb.top import Result, ResultMonitor
@@ -54,12 +54,21 @@ from pyuvm import (
 )
 
 
+def texture_build() -> bool:
+    """The build has SPEC section 8's texture (TEXTURE = 1)."""
+    return bool(int(bench_params().get("TEXTURE", 0)))
+
+
+def latency_limit() -> int:
+    return TEXTURE_LATENCY_LIMIT if texture_build() else LATENCY_LIMIT
+
+
 def bench_timing() -> TopTiming:
     """When this build's passes read the registers (predstereo.timing), from its parameters."""
     params = bench_params()
     profile = str(params.get("PROFILE", "SPEED"))
     tree_pipe = params.get("TREE_PIPE")
-    return top_timing(profile, params.get("TREE"), None if tree_pipe is None else int(tree_pipe))
+    return top_timing(profile, params.get("TREE"), None if tree_pipe is None else int(tree_pipe), int(texture_build()))
 
 
 def sram_front() -> bool:
@@ -256,14 +265,15 @@ def replay(frames: list[SentFrame], accesses: list[Access], results: list[Result
         seen = TreePair(sampled_tree(registers_at, result.cycle, timing.selection_lags, "selection"),
                         sampled_tree(registers_at, result.cycle, timing.confidence_lags, "confidence"))
         conf_min = registers_at(result.cycle - timing.conf_min_lag).conf_min
-        conf = predict(seen, feats.vector(), conf_min)
+        # A TEXTURE = 0 build's slots 5 and 6 read 0, as predict's do without `texture`.
+        conf = predict(seen, feats.vector(), conf_min, texture=feats.texture() if texture_build() else None)
         label = int(conf.label[0])
         expected = Result(result.cycle, label, int(conf.confidence[0]), bool(conf.low_conf[0]), feats.proto_error or feats.overflow)
         if result != expected:
             out.problems.append(f"{frame.item}: RTL {result} != model {expected}")
         latency = result.cycle - frame.last
-        if latency > LATENCY_LIMIT:
-            out.problems.append(f"{frame.item.get_name()}: latency {latency} > {LATENCY_LIMIT}")
+        if latency > latency_limit():
+            out.problems.append(f"{frame.item.get_name()}: latency {latency} > {latency_limit()}")
         out.matched.append(Matched(frame, result, expected, int(conf.sel_leaf[0]), int(conf.conf_leaf[0]), frame.item.kind,
                                    conf_min))
     out.problems += [f"result with no frame: {r}" for r in pending]
@@ -393,7 +403,7 @@ class TopEnv(uvm_env):
         await start_clock_and_reset(cocotb.top)
         self.reset_done.set()
 
-    async def quiet(self, clocks: int = 2 * LATENCY_LIMIT) -> None:
+    async def quiet(self, clocks: int = 2 * TEXTURE_LATENCY_LIMIT) -> None:
         """Let every frame in flight come out."""
         for _ in range(clocks):
             await FallingEdge(cocotb.top.clk)

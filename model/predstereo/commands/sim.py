@@ -10,6 +10,7 @@ import sys
 from .. import regmap
 from ..builds import FRONTS, PROFILES, SIMULATORS, SRAM_READ_LATENCY
 from ..features import stream_features
+from ..paths import TEXTURE_INIT_DIR
 from ..predictor import DEFAULT_CONF_MIN, predict
 from ..stream import pack_pair
 from .pair_args import add_pair_options, read_pair
@@ -32,6 +33,9 @@ def register(commands: argparse._SubParsersAction) -> None:
                              "sram (predstereo_sram_top, the frame written into a dual-port SRAM model and read by its reader)")
     parser.add_argument("--read-latency", type=int, choices=(1, 2), default=SRAM_READ_LATENCY,
                         help=f"with --front sram: the SRAM's read latency in clocks (default {SRAM_READ_LATENCY})")
+    parser.add_argument("--texture", action="store_true",
+                        help="a TEXTURE=1 build (SPEC section 8: T_L, T_R as tree slots 5, 6), with the six-feature trees "
+                             f"of {TEXTURE_INIT_DIR.relative_to(TEXTURE_INIT_DIR.parents[2])} unless --tree says otherwise")
     parser.add_argument("--json", action="store_true", help="print the comparison as JSON")
     parser.set_defaults(run=run)
 
@@ -42,23 +46,31 @@ def run(args: argparse.Namespace) -> int:
     from ..runners.top import simulate
 
     check_simulator(args.sim)
+    if args.texture and args.tree is None:
+        args.tree = TEXTURE_INIT_DIR
     left, right, label_text = read_pair(args)
     pair, names = read_tree(args)
     stream = pack_pair(left, right)
     feats = stream_features(stream)[0]
-    model = predict(pair, feats.vector(), DEFAULT_CONF_MIN)
+    # A TEXTURE = 0 build's slots 5 and 6 read 0 (predict's default), a TEXTURE = 1 build's the frame's T.
+    model = predict(pair, feats.vector(), DEFAULT_CONF_MIN, texture=feats.texture() if args.texture else None)
     expected = {"features": list(feats.vector()), "N": feats.N, "label": int(model.label[0]),
                 "confidence": int(model.confidence[0]), "low_conf": bool(model.low_conf[0]), "error": False}
+    if args.texture:
+        expected["texture"] = list(feats.texture())
     front = "stream" if args.front == "stream" else f"SRAM front end, read latency {args.read_latency}"
     print(f"simulating {label_text}: {left.shape[1]}x{left.shape[0]}, {len(stream):,} beats on {args.sim} "
-          f"({args.profile} profile, {front}) "
+          f"({args.profile} profile, {front}, TEXTURE={int(args.texture)}) "
           f"with the tree in {args.tree} ...", file=sys.stderr, flush=True)
-    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer, args.profile, args.front, args.read_latency)
+    report = simulate(stream.beats, stream.last, args.tree, args.sim, args.squarer, args.profile, args.front, args.read_latency,
+                      int(args.texture))
     results = report["results"]
     out = results[0] if results else {}
     regs = report["registers"]
     rtl = {"features": regs["FEATURES"], "N": regs["PIXELS"], "label": out.get("label"), "confidence": out.get("confidence"),
            "low_conf": out.get("low_conf"), "error": out.get("error")}
+    if args.texture:
+        rtl["texture"] = regs["TEXTURE"]
     from_result_register = regmap.decode_result(regs["RESULT"])
     registers_agree = all(from_result_register[k] == rtl[k] for k in ("label", "confidence", "low_conf", "error"))
     match = len(results) == 1 and rtl == expected and registers_agree and regs["FRAME_COUNT"] == 1
@@ -70,12 +82,15 @@ def run(args: argparse.Namespace) -> int:
                "N": rtl["N"], "error": rtl["error"], "model": expected, "beats": len(stream), "cycles": cycles,
                "latency": latency, "results_out": len(results), "apb_transfers": report["apb_transfers"],
                "simulator": args.sim, "profile": args.profile, "front": args.front, "start_to_result": from_start,
+               "texture": rtl.get("texture"), "caps": regs["CAPS"],
                "match": match}
     if args.json:
         print(json.dumps(summary))
         return 0 if match else 1
     print(f"{'':<12} {'RTL':>10} {'model':>10}")
     rows = [(name, rtl["features"][i], expected["features"][i]) for i, name in enumerate(("B_L", "K_L", "B_R", "K_R"))]
+    if args.texture:
+        rows += [(name, rtl["texture"][i], expected["texture"][i]) for i, name in enumerate(("T_L", "T_R"))]
     rows += [(k, rtl[k], expected[k]) for k in ("N", "label", "confidence", "low_conf", "error")]
     for name, got, want in rows:
         print(f"{name:<12} {got!s:>10} {want!s:>10}{'' if got == want else '   <-- differs'}")

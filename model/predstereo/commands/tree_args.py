@@ -13,12 +13,14 @@ from ..treefiles import MANIFEST, TreePair, read_tree_files
 
 
 def add_tree_option(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--tree", metavar="DIR", type=Path, default=INIT_DIR,
+    parser.add_argument("--tree", metavar="DIR", type=Path, default=None,
                         help="folder with sel_nodes.mem, sel_leaves.mem, conf_nodes.mem, conf_leaves.mem (default: rtl/init)")
 
 
 def read_tree(args: argparse.Namespace) -> tuple[TreePair, tuple[str, str]]:
     """The tree pair and the names of the two algorithms (from the manifest when there is one)."""
+    if args.tree is None:
+        args.tree = INIT_DIR
     pair = read_tree_files(args.tree)
     names = ALGORITHMS
     manifest = Path(args.tree) / MANIFEST

@@ -40,8 +40,12 @@ MODULES = {
     "frame accumulators, clearing (area profile)": ("predstereo_frame_acc", {"CLEARING": 1}),
     "frame accumulators + snapshot": ("predstereo_frame_acc", {}),
     "register file": ("predstereo_regs", {}),
-    "whole block, speed profile": ("predstereo_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'}),
-    "whole block, area profile": ("predstereo_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"'}),
+    "whole block, speed profile": ("predstereo_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "TEXTURE": 0}),
+    "whole block, area profile": ("predstereo_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"', "TEXTURE": 0}),
+    # SPEC section 8: the texture build, and its new line module.
+    "line texture (grey levels, steps, step tree)": ("predstereo_line_texture", {}),
+    "whole block, speed profile, texture": ("predstereo_top", {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "TEXTURE": 1}),
+    "whole block, area profile, texture": ("predstereo_top", {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"', "TEXTURE": 1}),
     "whole block, squarer MUL": ("predstereo_top", {"SQUARER": '"MUL"'}),
     # The SRAM front end (SPEC 7).
     "SRAM reader, READ_LATENCY 1": ("predstereo_sram_reader", {"READ_LATENCY": 1}),

@@ -35,10 +35,14 @@ BUILDS = {"SERIAL": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"'},
           "LUT": {"SQUARER": '"LUT"', "ROM_FILE": '"rtl/init/product8x8.mem"'},
           # The SRAM front end (SPEC 7): the reader alone, and predstereo_sram_top around the speed profile.
           "SRAM reader": {"READ_LATENCY": 1},
-          "SRAM front end, speed profile": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "READ_LATENCY": 1}}
+          "SRAM front end, speed profile": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "READ_LATENCY": 1},
+          # SPEC section 8: the speed profile with the texture features.
+          "texture": {"PROFILE": '"SPEED"', "SQUARER": '"SERIAL"', "TEXTURE": 1},
+          "texture, area profile": {"PROFILE": '"AREA"', "SQUARER": '"SERIAL"', "TEXTURE": 1}}
 # The builds whose top is not predstereo_top.
 BUILD_TOPS = {"SRAM reader": "predstereo_sram_reader", "SRAM front end, speed profile": "predstereo_sram_top"}
 SPEED_PROFILE_BUILD = "SERIAL"
+TEXTURE_BUILD = "texture"
 # Further speed grades, each for a build above: name -> (build, grade).
 GRADES = {"SERIAL, speed grade 8": ("SERIAL", 8)}
 BASE_GRADE = 6
@@ -136,6 +140,10 @@ def run(out: Path, builds: dict = BUILDS, seeds: tuple = SEEDS, top: str = "pred
         speed_runs = result["builds"][SPEED_PROFILE_BUILD]["runs"]
         result["min_fmax_mhz"] = min(r["fmax_mhz"] for r in speed_runs if r["fmax_mhz"])
         result["min_fmax_build"] = SPEED_PROFILE_BUILD
+    if TEXTURE_BUILD in result["builds"]:
+        # The texture build's speed-profile target, as the default's: every seed.
+        texture_runs = result["builds"][TEXTURE_BUILD]["runs"]
+        result["texture_min_fmax_mhz"] = min(r["fmax_mhz"] for r in texture_runs if r["fmax_mhz"])
     out.mkdir(parents=True, exist_ok=True)
     (out / "fpga.json").write_text(json.dumps(result, indent=2) + "\n")
     return result

@@ -78,27 +78,34 @@ def pack(values: Sequence[int] | np.ndarray, width: int) -> int:
 
 
 # The frame totals' bus (predstereo_frame_acc's snap_totals, predstereo_finaliser's totals), low to high.
+# A TEXTURE = 1 build goes on with each image's step sum E and the pair count Q (SPEC section 8).
 TOTALS_FIELDS = ("pixels", "l_red", "l_green", "l_blue", "l_dark", "r_red", "r_green", "r_blue", "r_dark")
+TEXTURE_FIELDS = ("l_steps", "r_steps", "pairs")
 
 
-def totals_widths(pixel_width: int) -> tuple[int, ...]:
-    """Each field's width, in TOTALS_FIELDS order: N and the dark counts PIXEL_WIDTH bits, a channel sum 8 more."""
-    return tuple(pixel_width if f == "pixels" or f.endswith("_dark") else pixel_width + 8 for f in TOTALS_FIELDS)
+def totals_fields(texture: bool = False) -> tuple[str, ...]:
+    return TOTALS_FIELDS + TEXTURE_FIELDS if texture else TOTALS_FIELDS
 
 
-def pack_totals(fields: Mapping[str, int], pixel_width: int) -> int:
-    """The totals bus word of these fields (every one of TOTALS_FIELDS)."""
+def totals_widths(pixel_width: int, texture: bool = False) -> tuple[int, ...]:
+    """Each field's width, in totals_fields order: N, the dark counts and Q PIXEL_WIDTH bits, a sum 8 more."""
+    return tuple(pixel_width if f in ("pixels", "pairs") or f.endswith("_dark") else pixel_width + 8
+                 for f in totals_fields(texture))
+
+
+def pack_totals(fields: Mapping[str, int], pixel_width: int, texture: bool = False) -> int:
+    """The totals bus word of these fields (every one of totals_fields(texture))."""
     word, lsb = 0, 0
-    for name, width in zip(TOTALS_FIELDS, totals_widths(pixel_width), strict=True):
+    for name, width in zip(totals_fields(texture), totals_widths(pixel_width, texture), strict=True):
         word |= int(fields[name]) << lsb
         lsb += width
     return word
 
 
-def unpack_totals(word: int, pixel_width: int) -> dict[str, int]:
-    """The fields of a totals bus word, by TOTALS_FIELDS name."""
+def unpack_totals(word: int, pixel_width: int, texture: bool = False) -> dict[str, int]:
+    """The fields of a totals bus word, by totals_fields(texture) name."""
     fields, lsb = {}, 0
-    for name, width in zip(TOTALS_FIELDS, totals_widths(pixel_width), strict=True):
+    for name, width in zip(totals_fields(texture), totals_widths(pixel_width, texture), strict=True):
         fields[name] = (word >> lsb) & ((1 << width) - 1)
         lsb += width
     return fields

@@ -16,8 +16,9 @@ from ..stream import Stream
 from .axis import StreamSource
 from .common import cycle, start_clock_and_reset
 
-# SPEC section 6: a result no later than 512 clocks after the last beat.
+# SPEC section 6: a result no later than 512 clocks after the last beat; 640 with TEXTURE = 1 (section 8).
 LATENCY_LIMIT = 512
+TEXTURE_LATENCY_LIMIT = 640
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,8 @@ class FeatureMonitor:
                         int(dut.feat_pixels.value),
                         bool(int(dut.feat_proto_error.value)),
                         bool(int(dut.feat_overflow.value)),
+                        int(dut.feat_texture_l.value),
+                        int(dut.feat_texture_r.value),
                     ),
                 )
             )
@@ -58,8 +61,10 @@ class FeatureMonitor:
 class DatapathTB:
     """Clock, reset, a stream source and a monitor around the datapath."""
 
-    def __init__(self, dut: SimHandleBase, pixel_count_width: int = 24) -> None:
+    def __init__(self, dut: SimHandleBase, pixel_count_width: int = 24, texture: bool = False) -> None:
         self.dut = dut
+        self.texture = texture
+        self.latency_limit = TEXTURE_LATENCY_LIMIT if texture else LATENCY_LIMIT
         self.source = StreamSource(dut)
         self.monitor = FeatureMonitor(dut)
         self.pixel_count_width = pixel_count_width
@@ -77,7 +82,7 @@ class DatapathTB:
         self.last_beat_cycles += [c for c, last in zip(taken, stream.last, strict=True) if last]
         self.expected += stream_features(stream, self.pixel_count_width)
 
-    async def drain(self, limit: int = 2 * LATENCY_LIMIT) -> None:
+    async def drain(self, limit: int = 2 * TEXTURE_LATENCY_LIMIT) -> None:
         """Wait until every expected result is out, or `limit` clocks pass."""
         for _ in range(limit):
             if len(self.monitor.observed) >= len(self.expected):
@@ -96,5 +101,8 @@ class DatapathTB:
         assert len(got) == len(self.expected), f"{len(self.expected)} frames in, {len(got)} results out"
         for index, (rtl, model) in enumerate(zip(got, self.expected, strict=True)):
             assert rtl == model, f"frame {index}: RTL {rtl} != model {model}"
+            # A TEXTURE = 0 build reports T as 0; a TEXTURE = 1 build as the model computes it.
+            want = model.texture() if self.texture else (0, 0)
+            assert rtl.texture() == want, f"frame {index}: RTL T {rtl.texture()} != {want}"
         worst = max(self.latencies(), default=0)
-        assert worst <= LATENCY_LIMIT, f"latency {worst} clocks exceeds {LATENCY_LIMIT}"
+        assert worst <= self.latency_limit, f"latency {worst} clocks exceeds {self.latency_limit}"

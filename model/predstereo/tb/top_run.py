@@ -13,6 +13,7 @@ import cocotb
 import numpy as np
 
 from .. import regmap
+from ..predictor import needs_texture
 from ..stream import Stream
 from ..treefiles import read_tree_files
 from .sram_front import SramFront
@@ -33,6 +34,13 @@ async def stream_pair(dut: object) -> None:
     tb = TopTB(dut, tuple(int(v) for v in sram.split(",")) if sram else None)  # type: ignore[arg-type]
     await tb.start()
     tree = read_tree_files(Path(os.environ[TREE_ENV]))
+    # A TEXTURE = 0 build leaves CAPS unmapped (pslverr, reads 0): bit 0 clear either way.
+    caps, _ = await tb.apb.transfer(regmap.CAPS, None)
+    texture = bool(caps & regmap.CAPS_TEXTURE)
+    if needs_texture(tree) and not texture:
+        Path(os.environ[OUTPUT_ENV]).write_text(json.dumps({"refused": "the tree tests T_L or T_R (slots 5, 6) and the "
+                                                                      "build's CAPS bit 0 is 0 (TEXTURE = 0)"}))
+        return
     await tb.load_tree(tree)
     await tb.source.send(stream)
     last_beat = tb.source.handshakes[-1]
@@ -41,6 +49,8 @@ async def stream_pair(dut: object) -> None:
         "RESULT": await tb.apb.read(regmap.RESULT),
         "PIXELS": await tb.apb.read(regmap.PIXELS),
         "FEATURES": [await tb.apb.read(regmap.feature(i)) for i in range(4)],
+        "TEXTURE": [await tb.apb.read(a) for a in (regmap.FEATURE5, regmap.FEATURE6)] if texture else None,
+        "CAPS": caps,
         "STATUS": await tb.apb.read(regmap.STATUS),
         "FRAME_COUNT": await tb.apb.read(regmap.FRAME_COUNT),
     }

@@ -59,3 +59,33 @@ def low_conf_objectives(table: Table, held_out: Predictions, conf_min: int = DEF
     """Per hardware feature set and confidence objective: the confidence error and `low_conf` precision and recall."""
     return {name: {objective: flag_figures(table, pred.label, pred.confidence[objective], conf_min) for objective in pred.confidence}
             for name, pred in held_out.sets.items() if pred.confidence}
+
+
+def family_means(table: Table, label: np.ndarray) -> np.ndarray:
+    """The held-out mean 3-pixel error of each scene family (in `table.family_names` order) under `label`."""
+    error = table.chosen_error(label)
+    return np.array([error[table.families == family].mean() for family in table.family_names])
+
+
+def texture_decision(table: Table, held_out: Predictions) -> dict:
+    """Whether the six-feature tree beats the paper's four on held-out families by more than the standard error.
+
+    Each family counts once (its mean error), and the two sets are compared family by family, so the standard
+    error is that of the paired difference across families: the rule issue 30 sets for making TEXTURE = 1 the
+    default."""
+    if not {"paper", "texture"} <= set(held_out.sets):
+        return {"available": False, "reason": missing_texture_reason(table)}
+    paper, texture = (family_means(table, held_out.sets[name].label) for name in ("paper", "texture"))
+    gain = paper - texture
+    stderr = float(gain.std(ddof=1) / np.sqrt(len(gain))) if len(gain) > 1 else None
+    return {
+        "available": True,
+        "families": len(gain),
+        "paper_family_mean": float(paper.mean()),
+        "texture_family_mean": float(texture.mean()),
+        "gain": float(gain.mean()),
+        "gain_stderr": stderr,
+        "families_better": int((gain > 0).sum()),
+        "families_worse": int((gain < 0).sum()),
+        "texture_better": bool(stderr is not None and gain.mean() > stderr),
+    }

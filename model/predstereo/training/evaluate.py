@@ -44,7 +44,7 @@ from ..errors import InputError
 from ..predictor import DEFAULT_CONF_MIN
 from .bounds import bounds
 from .breakdown import per_dataset, per_family, per_scene
-from .comparisons import feature_set_results, low_conf_objectives
+from .comparisons import feature_set_results, low_conf_objectives, texture_decision
 from .confidence import CONFIDENCE_OBJECTIVES, DEFAULT_OBJECTIVE
 from .feature_sets import PAPER, TEXTURE, predict_all_features
 from .fit import PREDICT_ALL_GRID, SEED, splits_by
@@ -273,6 +273,7 @@ def evaluate(table: Table, workers: int = WORKERS, curve_draws: int = DRAWS) -> 
         "low_conf_sweep": low_conf_sweep(table, by_family),
         "low_conf_objectives": low_conf_objectives(table, by_family),
         "feature_sets": feature_set_results(table, by_family, labels, CRUCIAL_MARGIN),
+        "texture_decision": texture_decision(table, by_family),
         "learning_curve": learning_curve(table, curve_sets(table), curve_draws, workers),
         "table6_unseen_weather": table6(table, by_group),
         "unseen_weather": {**selection_figures(table, by_group), **confidence_figures(table, by_group)},

@@ -87,6 +87,13 @@ PROOFS = (
     Proof("frame_acc_reset.clearing_late", "the same with the sums a clock after the side band (the area profile's "
           "alignment)", True),
     Proof("finaliser.serial", "finaliser: every run 222 clocks, start to done, whatever the data and the past (k-induction)", False),
+    Proof("finaliser.texture", "finaliser, TEXTURE = 1: every run 234 clocks, as above (k-induction)", False),
+    Proof("line_texture.speed", "line texture (6 slots), speed stages: step sum = plain sum of |y[p+1] - y[p]| over the "
+          "valid pairs, 5 clocks later, every line and count (k-induction)", False),
+    Proof("line_texture.area", "line texture (6 slots), the area profile's stages: the same, a clock later (k-induction)", True),
+    Proof("line_texture.comb", "line texture (6 slots), no register: the same, in the line's clock", True),
+    Proof("adder_tree.steps_default", "20x8-bit tree (the line texture's steps), PIPE_MASK 0x3E = plain sum 5 clocks later", True),
+    Proof("adder_tree.signs_default", "20x1-bit tree (the line texture's signs), PIPE_MASK 0x3E = plain sum 5 clocks later", True),
     Proof("tree", "tree = SPEC 4 walk (leaf slot and value), any banks, features, label (k-induction)", False),
     Proof("line_fifo.registered2", "line FIFO, REGISTERED, 2 entries: every line out once, in order, valid a clock after "
           "its push, held under back-pressure (k-induction)", True),
@@ -104,6 +111,8 @@ PROOFS = (
     Proof("top_protocol", "top: no tvalid->tready path; APB3 pready/pslverr/reads; reset values, idle after rst (BMC 12)", True),
     Proof("top_latency.area", "area profile: one result_valid per frame taken, in order, <= 467 clocks after its last beat", True),
     Proof("top_latency.speed", "speed profile: the same, <= 480 clocks (SPEC: 512)", False),
+    Proof("top_latency.area_texture", "area profile, TEXTURE = 1: the same, <= 491 clocks (SPEC section 8: 640)", False),
+    Proof("top_latency.speed_texture", "speed profile, TEXTURE = 1: the same, <= 506 clocks (SPEC section 8: 640)", False),
 )
 
 

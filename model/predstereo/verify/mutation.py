@@ -44,6 +44,12 @@ TOP_AREA = "tb/top/test_top.py::test_top_area_profile[verilator]"
 DATAPATH_AREA = "tb/datapath/test_datapath.py::test_datapath_area_profile[verilator]"
 OVERFLOW_AREA = "tb/datapath/test_datapath.py::test_datapath_area_overflow[verilator]"
 OVERFLOW = "tb/datapath/test_datapath.py::test_datapath_overflow[verilator]"
+# TEXTURE = 1 (SPEC section 8).
+DATAPATH_TEXTURE = "tb/datapath/test_datapath.py::test_datapath_texture[verilator-SPEED]"
+DATAPATH_TEXTURE_AREA = "tb/datapath/test_datapath.py::test_datapath_texture[verilator-AREA]"
+OVERFLOW_TEXTURE = "tb/datapath/test_datapath.py::test_datapath_texture_overflow[verilator-SPEED]"
+TOP_TEXTURE = "tb/top/test_top.py::test_top_texture[verilator-SPEED]"
+TOP_TEXTURE_AREA = "tb/top/test_top.py::test_top_texture[verilator-AREA]"
 # test_sram_reader[READ_LATENCY-ISSUE_AHEAD-simulator]
 READER_1 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[1-1-verilator]"
 READER_2 = "tb/sram_reader/test_sram_reader.py::test_sram_reader[2-1-verilator]"
@@ -58,7 +64,8 @@ READER_PROOFS = ("sram_reader.latency1", "sram_reader.latency2", "sram_reader.la
 TOP_RESET = "tb/top_reset/test_top_reset.py::test_top_reset[verilator-speed-stream-rst]"
 # test_frame_acc[PIXEL_WIDTH-CLEARING-SUMS_LATENCY-simulator]
 ACCUMULATORS = ((*(f"tb/frame_acc/test_frame_acc.py::test_frame_acc[10-{form}-verilator]"
-                   for form in ("0-1", "0-0", "1-0", "1-1", "0-5")), DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA),
+                   for form in ("0-1", "0-0", "1-0", "1-1", "0-5")), DATAPATH, OVERFLOW, DATAPATH_AREA, OVERFLOW_AREA,
+                 DATAPATH_TEXTURE, OVERFLOW_TEXTURE, DATAPATH_TEXTURE_AREA),
                 ("frame_acc_reset.staged", "frame_acc_reset.staged_late", "frame_acc_reset.staged_later",
                  "frame_acc_reset.clearing",
                  "frame_acc_reset.clearing_late", "top_latency.area", "top_latency.speed"))
@@ -68,20 +75,27 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "predstereo_adder_tree.v": (("tb/adder_tree",), ("adder_tree.channel_default", "adder_tree.popcount_default")),
     "predstereo_line_decode.v": (("tb/line_decode/test_line_decode.py::test_line_decode[verilator]", DATAPATH, DATAPATH_AREA), ()),
     "predstereo_line_stats.v": ((DATAPATH,), ()),
+    "predstereo_line_texture.v": ((DATAPATH_TEXTURE, DATAPATH_TEXTURE_AREA), ("line_texture.area", "line_texture.speed")),
     "predstereo_squarer.v": (("tb/squarer",), ("squarer.mul", "squarer.control")),
     "predstereo_divider.v": (("tb/divider",), ("divider.free_d4q4", "divider.control")),
     "predstereo_weight.v": (("tb/weight/test_weight.py::test_weight[verilator]", DATAPATH), ()),
     **{name: ACCUMULATORS for name in ("predstereo_frame_acc.v", "predstereo_frame_count.v", "predstereo_frame_sums.v",
                                        "predstereo_frame_handover.v")},
-    "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]", DATAPATH), ("finaliser.serial",)),
-    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
+    "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]",
+                                "tb/finaliser/test_finaliser.py::test_finaliser_texture[SERIAL-verilator]", DATAPATH,
+                                DATAPATH_TEXTURE), ("finaliser.serial", "finaliser.texture")),
+    "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, DATAPATH_TEXTURE, DATAPATH_TEXTURE_AREA, TOP),
+                              ("top_latency.area", "top_latency.speed")),
     "predstereo_line_interface.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, TOP), ("top_latency.area", "top_latency.speed")),
-    "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", TOP), ("tree",)),
+    "predstereo_tree.v": (("tb/tree/test_tree.py::test_tree[verilator]", "tb/tree/test_tree.py::test_tree_texture_slots", TOP,
+                           TOP_TEXTURE), ("tree",)),
     "predstereo_predictor.v": (("tb/predictor/test_predictor.py::test_predictor[PARALLEL-verilator]",
                                 "tb/predictor/test_predictor.py::test_predictor[WALK-verilator]", TOP, TOP_AREA),
                                ("predictor.parallel", "predictor.walk")),
-    "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]", TOP_AREA), ()),
-    "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator]", TOP), ("top_protocol",)),
+    "predstereo_tree_walk.v": (("tb/tree_walk/test_tree_walk.py::test_tree_walk[verilator]",
+                                "tb/tree_walk/test_tree_walk.py::test_tree_walk_texture_slots", TOP_AREA, TOP_TEXTURE_AREA), ()),
+    "predstereo_regs.v": (("tb/regs/test_regs.py::test_regs[verilator-0]", "tb/regs/test_regs.py::test_regs[verilator-1]", TOP,
+                           TOP_TEXTURE), ("top_protocol",)),
     "predstereo_top.v": ((TOP, TOP_OVERFLOW, TOP_RESET), ("top_protocol", "top_latency.area", "top_latency.speed")),
     "predstereo_sram_reader.v": ((READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM), READER_PROOFS),
     "predstereo_line_fifo.v": ((*FIFO, READER_1, READER_2, READER_1_DIRECT, READER_2_DIRECT, TOP_SRAM),
