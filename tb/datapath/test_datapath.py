@@ -202,8 +202,9 @@ def test_datapath_overflow_24_bits() -> None:
 
 
 @pytest.mark.parametrize(("sim", "profile"), [
-    *[(sim, "SPEED") for sim in SIMULATORS],
+    ("verilator", "SPEED"),
     ("verilator", "AREA"),
+    pytest.param("icarus", "SPEED", marks=pytest.mark.slow),
     pytest.param("icarus", "AREA", marks=pytest.mark.slow),
 ])
 def test_datapath_texture(sim: str, profile: str) -> None:

@@ -89,7 +89,9 @@ def test_finaliser(sim: str, squarer: str) -> None:
     run("predstereo_finaliser", __file__, sim, bench_parameters(SQUARER=squarer))
 
 
-@pytest.mark.parametrize("sim", SIMULATORS)
-@pytest.mark.parametrize("squarer", ["SERIAL", "LUT", "MUL"])
+@pytest.mark.parametrize(("sim", "squarer"), [
+    ("verilator", "SERIAL"), ("verilator", "LUT"), ("verilator", "MUL"), ("icarus", "SERIAL"),
+    pytest.param("icarus", "LUT", marks=pytest.mark.slow), pytest.param("icarus", "MUL", marks=pytest.mark.slow),
+])
 def test_finaliser_texture(sim: str, squarer: str) -> None:
     run("predstereo_finaliser", __file__, sim, bench_parameters(SQUARER=squarer, TEXTURE=1))

@@ -607,6 +607,14 @@ def test_top_gate_level_short() -> None:
 
 @pytest.mark.slow
 @pytest.mark.skipif(missing_synth() is not None, reason=str(missing_synth()))
+def test_top_gate_level_texture() -> None:
+    """The regression's texture and error tests on a TEXTURE = 1 netlist."""
+    tests, failed = run_gate_level("verilator", ["ProtocolErrorTest", "LabelFeatureTest", "TextureTest"], texture=1)
+    assert (tests, failed) == (3, 0)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(missing_synth() is not None, reason=str(missing_synth()))
 @pytest.mark.parametrize("sim", ["icarus", "verilator"])
 def test_top_gate_level(sim: str) -> None:
     tests, failed = run_gate_level(sim)

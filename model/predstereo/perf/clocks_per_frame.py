@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..features import pair_features
-from ..paths import INIT_DIR, REPO_ROOT
+from ..paths import INIT_DIR, REPO_ROOT, TEXTURE_INIT_DIR
 from ..runners.top import simulate
 from ..stream import pack_pair
 
@@ -40,16 +40,19 @@ def random_pair(width: int, height: int, seed: int) -> tuple[np.ndarray, np.ndar
 # Through the SRAM front end: every size at read latency 1, three at read latency 2 (the
 # clocks differ by one a frame; the Python SRAM model makes these the slowest runs).
 SRAM_RUNS = {1: SIZES, 2: ((320, 240), (1242, 375), (1920, 1080))}
+# TEXTURE = 1 (SPEC section 8): both profiles, the sizes up to KITTI's and one larger.
+TEXTURE_SIZES = ((320, 240), (1242, 375), (1920, 1080))
 
 
 def frame_clocks(width: int, height: int, sim: str, profile: str = "SPEED", front: str = "stream",
-                 read_latency: int = 1) -> dict:
+                 read_latency: int = 1, texture: int = 0) -> dict:
     """One frame's clocks. Stream: first beat to result. SRAM front end: from the clock the reader takes
     its start to the result (`clocks`), beside the first-beat count (`clocks_from_first_beat`)."""
     left, right = random_pair(width, height, width * height)
     stream = pack_pair(left, right)
     started = time.monotonic()
-    report = simulate(stream.beats, stream.last, INIT_DIR, sim, "SERIAL", profile, front, read_latency)
+    report = simulate(stream.beats, stream.last, TEXTURE_INIT_DIR if texture else INIT_DIR, sim, "SERIAL", profile, front,
+                      read_latency, texture)
     wall = time.monotonic() - started
     result = report["results"][0]
     beats = len(stream)
@@ -111,8 +114,10 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
                 **{k: row[k] for k in ("beats", "latency", "clocks", "clocks_from_first_beat")},
                 "read_latency": latency, "stream_clocks_per_frame": rows[name]["clocks"],
                 "extra_over_stream": row["clocks"] - rows[name]["clocks"]}
+    texture_rows = texture_frames(sizes)
     icarus = frame_clocks(320, 240, "icarus")
     result = {"frames": rows, "area_profile_frames": area_rows, "sram_front_end_frames": sram_rows,
+              "texture_frames": texture_rows,
               "fmax_mhz": fmax, "fmax_source": fmax_source,
               # Per run, start-up and APB loading included: the largest frame for Verilator, 320x240 for Icarus.
               "sim_speed_clocks_per_s": {"verilator": max(rows.values(), key=lambda r: r["clocks"])["sim_clocks_per_s"],
@@ -136,6 +141,11 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
               "|---|---|---|---|---|---|"]
     lines += [f"| {name.split(',')[0]} | {r['read_latency']} | {r['clocks']} | {r['stream_clocks_per_frame']} | "
               f"{r['extra_over_stream']} | {r['latency']} |" for name, r in sram_rows.items()]
+    lines += ["", "TEXTURE = 1 (SPEC section 8; the six-feature trees of rtl/init/texture):", "",
+              "| frame | profile | beats | clocks first beat to result | latency | bound ceil(N/21)+latency |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {name.split(',')[0]} | {r['profile']} | {r['beats']} | {r['clocks']} | {r['latency']} | {r['bound']} |"
+              for name, r in texture_rows.items()]
     lines += ["", f"Simulation speed: Verilator {result['sim_speed_clocks_per_s']['verilator']:.0f} clocks/s, "
               f"Icarus {result['sim_speed_clocks_per_s']['icarus']:.0f} clocks/s (wall clock on this machine, start-up included; "
               "Verilator on the 3840x2160 frame, Icarus on 320x240).",
@@ -143,6 +153,18 @@ def run(out: Path, sizes: tuple = SIZES) -> dict:
     (out / "bench.md").write_text("\n".join(lines) + "\n")
     plot(rows, out / "bench.png")
     return result
+
+
+def texture_frames(sizes: tuple = SIZES) -> dict:
+    """Clocks per frame of a TEXTURE = 1 build, in both profiles."""
+    out = {}
+    for profile in ("SPEED", "AREA"):
+        for width, height in (size for size in TEXTURE_SIZES if size in sizes):
+            print(f"simulating {width}x{height}, TEXTURE 1, {profile} ...", file=sys.stderr, flush=True)
+            row = frame_clocks(width, height, "verilator", profile, texture=1)
+            out[f"{width}x{height}, {profile}"] = {"profile": profile,
+                                                    **{k: row[k] for k in ("beats", "stream_clocks", "latency", "clocks", "bound")}}
+    return out
 
 
 def plot(rows: dict, path: Path) -> None:

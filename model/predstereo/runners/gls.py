@@ -28,7 +28,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..paths import BUILD_DIR, REPO_ROOT, RTL_DIR
 from ..perf.synth import READ_RTL, prepare, yosys
-from ..tb.common import SUMMARY_ENV
+from ..tb.common import PARAMS_ENV, SUMMARY_ENV
 from .cocotb_runner import SIMULATORS
 
 TOP = "predstereo_top"
@@ -53,16 +53,17 @@ def rtl_digest() -> str:
     return digest.hexdigest()[:12]
 
 
-def gate_netlist() -> Netlist:
-    """predstereo_top at its default parameters (the SERIAL squarer, the shipped trees) as a
-    flat generic netlist; built once per RTL version."""
-    folder = GLS_DIR / rtl_digest()
+def gate_netlist(texture: int = 0) -> Netlist:
+    """predstereo_top at its default parameters (the SERIAL squarer, the shipped trees), with TEXTURE =
+    `texture`, as a flat generic netlist; built once per RTL version."""
+    folder = GLS_DIR / (rtl_digest() + ("-texture" if texture else ""))
     netlist, stat_file = folder / f"{TOP}_gl.v", folder / "stat.json"
     if not netlist.exists() or not stat_file.exists():
         prepare(folder)
         sources = " ".join(f"rtl/{p.name}" for p in sorted((folder / "rtl").glob("*.v")))
         script = [
             f"{READ_RTL} {sources}",
+            *([f"chparam -set TEXTURE {texture} {TOP}"] if texture else []),
             f"hierarchy -check -top {TOP}",
             f"synth -flatten -top {TOP}",
             "opt_clean -purge",
@@ -78,19 +79,22 @@ def gate_netlist() -> Netlist:
     return Netlist(netlist, int(design.get("num_cells", 0)), flops)
 
 
-def run_gate_level(sim: str, testcase: Sequence[str] | None = None, summary: Path | None = None) -> tuple[int, int]:
-    """The top-level regression (tb/top) on the netlist: (tests run, tests failed).
-    Under pytest a failed test fails the caller, as the RTL run does."""
+def run_gate_level(sim: str, testcase: Sequence[str] | None = None, summary: Path | None = None,
+                   texture: int = 0) -> tuple[int, int]:
+    """The top-level regression (tb/top) on the netlist of a TEXTURE = `texture` build: (tests run, tests
+    failed). Under pytest a failed test fails the caller, as the RTL run does."""
     from cocotb_tools.check_results import get_results
 
     from .cocotb_runner import run_bench
 
     if sim not in SIMULATORS:
         raise InputError(f"unknown simulator {sim!r}; choose one of {', '.join(SIMULATORS)}")
-    netlist = gate_netlist()
+    netlist = gate_netlist(texture)
     if str(TOP_BENCH.parent) not in sys.path:  # the bench's own helpers (top_env) beside it
         sys.path.insert(0, str(TOP_BENCH.parent))
     env = {SUMMARY_ENV: str(summary)} if summary is not None else {}
+    if texture:
+        env[PARAMS_ENV] = json.dumps({"TEXTURE": texture})  # the bench's side: six features, 640 clocks
     # The netlist is 35,000 one-line gates: g++ at -Os takes minutes on it, at -O0 a
     # fraction, and the simulation itself takes seconds either way.
     flags = os.environ.get("MAKEFLAGS", "")

@@ -82,7 +82,7 @@ CHECKS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     **{name: ACCUMULATORS for name in ("predstereo_frame_acc.v", "predstereo_frame_count.v", "predstereo_frame_sums.v",
                                        "predstereo_frame_handover.v")},
     "predstereo_finaliser.v": (("tb/finaliser/test_finaliser.py::test_finaliser[SERIAL-verilator]",
-                                "tb/finaliser/test_finaliser.py::test_finaliser_texture[SERIAL-verilator]", DATAPATH,
+                                "tb/finaliser/test_finaliser.py::test_finaliser_texture[verilator-SERIAL]", DATAPATH,
                                 DATAPATH_TEXTURE), ("finaliser.serial", "finaliser.texture")),
     "predstereo_datapath.v": ((DATAPATH, DATAPATH_LUT, DATAPATH_AREA, DATAPATH_TEXTURE, DATAPATH_TEXTURE_AREA, TOP),
                               ("top_latency.area", "top_latency.speed")),
