@@ -52,6 +52,17 @@ module finaliser_check #(
       .texture_r   (texture_r)
   );
 
+  // Probes, connected by the .sby script. An idle finaliser has no
+  // division in flight and none to report: true from reset, since a run
+  // ends at its last division's quotient or later, and the induction
+  // needs to be told (from an arbitrary state a stray quotient could land
+  // in the next run).
+  wire probe_running;                 // dut.running_q
+  wire [1:0] probe_stepping, probe_lane_done;  // each divider lane's stepping_q and done_q
+  always @* begin
+    if (!first && !probe_running) assert (probe_stepping == 2'b00 && probe_lane_done == 2'b00);
+  end
+
   // accepted[p]: a start was taken p + 1 clocks ago.
   reg [RUN-1:0] accepted = {RUN{1'b0}};
   always @(posedge clk) accepted <= rst ? {RUN{1'b0}} : {accepted[RUN-2:0], start && !busy};

@@ -99,8 +99,10 @@ module predstereo_frame_sums #(
   wire [TOTAL_WIDTH-1:0] line_in;
   generate
     if (TEXTURE != 0) begin : g_texture_in
-      // A line that adds no pixels adds no pairs; a skipped one adds nothing at all.
-      wire [COUNT_WIDTH-1:0] line_pairs = line_has_pixels ? line_pixels - {{(COUNT_WIDTH-1){1'b0}}, 1'b1} : {COUNT_WIDTH{1'b0}};
+      // A line of c pixels holds c - 1 pairs. A line without pixels would
+      // give all ones, but the count skips it (predstereo_frame_count), so
+      // it adds nothing at all.
+      wire [COUNT_WIDTH-1:0] line_pairs = line_pixels - {{(COUNT_WIDTH-1){1'b0}}, 1'b1};
       assign line_in = {widen_count(line_pairs), widen_sum(line_r_steps), widen_sum(line_l_steps), paper_in};
     end else begin : g_paper_in
       // Without the texture the step sums have no field.

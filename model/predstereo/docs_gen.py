@@ -55,6 +55,7 @@ BUILD_LABELS = {
 README_BUILDS = {"area profile": "area profile", "MUL": "MUL", "LUT": "LUT"}
 SRAM_BUILD = "SRAM front end, speed profile"
 SRAM_READER_BUILD = "SRAM reader"
+TEXTURE_BUILD = "texture"
 GRADE8_BUILD = "SERIAL, speed grade 8"
 # reports/area.json's parts the summaries compare.
 AREA_PROFILE = "whole block, area profile"
@@ -294,6 +295,22 @@ def timing_sram_block(inputs: Inputs) -> str:
              f"(seeds {', '.join(str(r['seed']) for r in wrapped['runs'])}, grade {wrapped['speed_grade']}). "
              f"The wrapped block's {WRAPPED_GROUPS} worst groups of each seed:", ""]
     lines += table(["seed", "Fmax MHz", "from", "to", "ns", "endpoints"], near_critical_rows(wrapped, WRAPPED_GROUPS))
+    return "\n".join(lines)
+
+
+TEXTURE_GROUPS = 4
+
+
+def timing_texture_block(inputs: Inputs) -> str:
+    fpga = inputs.report("fpga.json")
+    build = fpga["builds"][TEXTURE_BUILD]
+    period = period_ns(fpga)
+    over = [f"{len([g for g in run['near_critical'] if g['worst_ns'] > period])} of {len(run['near_critical'])}"
+            for run in build["runs"]]
+    lines = [f"Speed profile with `TEXTURE` = 1, grade {build['speed_grade']}: {' / '.join(mhz(v) for v in seeds(build))} MHz "
+             f"(worst {mhz(fpga['texture_min_fmax_mhz'])} MHz; of the groups listed per seed, {' / '.join(over)} are over "
+             f"{period:.1f} ns). The {TEXTURE_GROUPS} worst groups of each seed:", ""]
+    lines += table(["seed", "Fmax MHz", "from", "to", "ns", "endpoints"], near_critical_rows(build, TEXTURE_GROUPS))
     return "\n".join(lines)
 
 
@@ -575,6 +592,7 @@ class Block:
 BLOCKS = (
     Block("timing fpga", "docs/TIMING.md", "reports/fpga.json", timing_block),
     Block("timing sram", "docs/TIMING.md", "reports/fpga.json", timing_sram_block),
+    Block("timing texture", "docs/TIMING.md", "reports/fpga.json", timing_texture_block),
     Block("area", "docs/PERFORMANCE.md", "reports/area.json", area_block),
     Block("area summary", "docs/PERFORMANCE.md", "reports/area.json", area_summary_block),
     Block("fpga", "docs/PERFORMANCE.md", "reports/fpga.json", fpga_block),

@@ -111,3 +111,17 @@ def test_a_named_test_selects_that_test_alone():
     assert pattern.search("test_top.ControlTest") and pattern.search("test_datapath.overflow")
     assert not pattern.search("test_top.SramControlTest") and not pattern.search("test_datapath.area_overflow")
     assert exact_tests(None) is None and exact_tests([]) is None
+
+
+def test_equiv_names_a_bad_ref_in_one_line():
+    done = subprocess.run([sys.executable, "-m", "predstereo.verify.equiv", "no-such-commit"], cwd=REPO_ROOT,
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.strip().splitlines()[-1].startswith("error: git archive no-such-commit")
+
+
+@pytest.mark.slow
+def test_equiv_against_head():
+    """The working tree's TEXTURE = 0 area-profile top against HEAD's (the same unless rtl/ has uncommitted changes)."""
+    done = subprocess.run([sys.executable, "-m", "predstereo.verify.equiv", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True)
+    assert done.returncode == 0 and "equivalent" in done.stdout, done.stdout + done.stderr[-2000:]

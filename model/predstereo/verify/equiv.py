@@ -46,6 +46,9 @@ def unpack_ref(ref: str, folder: Path) -> None:
 
 
 def check(ref: str, profile: str, extra: dict[str, str]) -> bool:
+    known = subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{ref}^{{commit}}"], cwd=REPO_ROOT, capture_output=True)
+    if known.returncode != 0:
+        raise InputError(f"git archive {ref}: no such commit")
     folder = WORK
     shutil.rmtree(folder, ignore_errors=True)
     folder.mkdir(parents=True)
