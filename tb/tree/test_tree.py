@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.tb.common import bench_params, pack, start_clock_and_reset
-from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, fitted_pair
+from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, bus_slots, fitted_pair, with_texture_slots
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import ICARUS_SLOW, run
 from predstereo.timing import DECISION_PIPE, decision_tree_latency
@@ -50,19 +50,9 @@ async def load(dut: object, tree: CompleteTree, bank: int, other: CompleteTree) 
         getattr(dut, f"leaves_{b}").value = pack(list(other.leaf_value), 8)
 
 
-def texture_slots() -> bool:
-    """FEATURES = 6: T_L and T_R on the bus as slots 5 and 6."""
-    return int(bench_params().get("FEATURES", 4)) == 6
-
-
-def bus_columns() -> list[int]:
-    """The slots of x the feature bus carries, in bus order."""
-    return [0, 1, 2, 3, 5, 6] if texture_slots() else [0, 1, 2, 3]
-
-
-def with_texture(x: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Rows of slots 0..4, with random slots 5 and 6 (a FEATURES = 4 tree must read them as 0)."""
-    return np.column_stack([x, rng.integers(0, 1 << 20, (len(x), 2))])
+def features() -> int:
+    """The tree's FEATURES: 4, or 6 with T_L and T_R as slots 5 and 6 (a TEXTURE = 1 build)."""
+    return int(bench_params().get("FEATURES", 4))
 
 
 async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
@@ -75,7 +65,7 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
     label_lead = 1
     for clock in range(len(x) + latency):
         if clock < len(x):
-            dut.features.value = pack([x[clock, c] if c < x.shape[1] else 0 for c in bus_columns()], 20)
+            dut.features.value = pack([x[clock, c] if c < x.shape[1] else 0 for c in bus_slots(features())], 20)
         if 0 <= clock - label_lead < len(x):
             dut.label.value = int(x[clock - label_lead, 4])
         if clock >= latency:
@@ -83,7 +73,7 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
             value.append(int(dut.leaf_value.value))
         await FallingEdge(dut.clk)
     got_index, got_value = np.array(index), np.array(value)
-    want = tree.leaf_index(x if texture_slots() else x[:, :5])
+    want = tree.leaf_index(x if features() == 6 else x[:, :5])
     assert np.array_equal(got_index, want), f"leaf slots differ at rows {np.flatnonzero(got_index != want)[:5]}"
     assert np.array_equal(got_value, tree.leaf_value[want])
     return got_index, got_value
@@ -115,13 +105,7 @@ async def arbitrary_register_contents(dut: object) -> None:
         x = np.column_stack([rng.integers(0, 1 << 20, (80, 4)), rng.integers(0, 2, 80)])
         x = np.concatenate([x, boundary_vectors(tree, x), np.zeros((1, 5), np.int64), np.full((1, 5), (1 << 20) - 1)])
         x[:, 4] &= 1
-        x = with_texture(x, rng)
-        for slot in (5, 6):  # each texture node at its threshold t - 1, t and t + 1
-            for node in np.flatnonzero(tree.node_feature == slot)[:4]:
-                t = int(tree.node_threshold[node])
-                rows = x[:3].copy()
-                rows[:, slot] = np.clip([t - 1, t, t + 1], 0, (1 << 20) - 1)
-                x = np.concatenate([x, rows])
+        x = with_texture_slots(tree, x, rng)  # a FEATURES = 4 tree must read slots 5 and 6 as 0
         await check_tree(dut, tree, x, rng)
 
 

@@ -14,7 +14,7 @@ import pytest
 from cocotb.triggers import FallingEdge
 from predstereo.runners.cocotb_runner import SIMULATORS
 from predstereo.tb.common import bench_params, pack, start_clock_and_reset
-from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, fitted_pair
+from predstereo.tb.randtree import arbitrary_tree, boundary_vectors, bus_slots, fitted_pair, with_texture_slots
 from predstereo.tb.stimulus import bench_rng
 from predstereo.tb.support import run
 from predstereo.timing import WALK_PASS_CLOCKS
@@ -45,7 +45,7 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
         bank = int(rng.integers(0, 2))
         put(dut, bank, words)
         put(dut, 1 - bank, scramble[int(rng.integers(0, SCRAMBLE_TREES))])
-        dut.features.value = pack([row[c] if c < len(row) else 0 for c in bus_columns()], 20)
+        dut.features.value = pack([row[c] if c < len(row) else 0 for c in bus_slots(features())], 20)
         dut.label.value = int(row[4])
         dut.bank.value = bank
         dut.start.value = 1
@@ -57,21 +57,16 @@ async def check_tree(dut: object, tree: CompleteTree, x: np.ndarray, rng: np.ran
             put(dut, 1 - bank, scramble[(clock + len(values)) % SCRAMBLE_TREES])
             await FallingEdge(dut.clk)
         assert int(dut.done.value) == 1, f"no done {WALK_PASS_CLOCKS} clocks after start"
-        want = int(tree.leaf_index((row if texture_slots() else row[:5])[None, :])[0])
+        want = int(tree.leaf_index((row if features() == 6 else row[:5])[None, :])[0])
         assert int(dut.leaf_index.value) == want, f"row {list(row)}: leaf {int(dut.leaf_index.value)}, model {want}"
         assert int(dut.leaf_value.value) == int(tree.leaf_value[want])
         values.append(int(dut.leaf_value.value))
     return np.array(values)
 
 
-def texture_slots() -> bool:
-    """FEATURES = 6: T_L and T_R on the bus as slots 5 and 6."""
-    return int(bench_params().get("FEATURES", 4)) == 6
-
-
-def bus_columns() -> list[int]:
-    """The slots of a row the feature bus carries, in bus order."""
-    return [0, 1, 2, 3, 5, 6] if texture_slots() else [0, 1, 2, 3]
+def features() -> int:
+    """The tree's FEATURES: 4, or 6 with T_L and T_R as slots 5 and 6 (a TEXTURE = 1 build)."""
+    return int(bench_params().get("FEATURES", 4))
 
 
 @cocotb.test(timeout_time=500, timeout_unit="ms")
@@ -101,14 +96,7 @@ async def arbitrary_register_contents(dut: object) -> None:
         x = np.column_stack([rng.integers(0, 1 << 20, (40, 4)), rng.integers(0, 2, 40)])
         x = np.concatenate([x, boundary_vectors(tree, x), np.zeros((1, 5), np.int64), np.full((1, 5), (1 << 20) - 1)])
         x[:, 4] &= 1
-        # Slots 5 and 6: random, and for each node that tests one, t - 1, t and t + 1.
-        x = np.column_stack([x, rng.integers(0, 1 << 20, (len(x), 2))])
-        for slot in (5, 6):
-            for node in np.flatnonzero(tree.node_feature == slot)[:4]:
-                t = int(tree.node_threshold[node])
-                rows = x[:3].copy()
-                rows[:, slot] = np.clip([t - 1, t, t + 1], 0, (1 << 20) - 1)
-                x = np.concatenate([x, rows])
+        x = with_texture_slots(tree, x, rng)  # a FEATURES = 4 tree must read slots 5 and 6 as 0
         await check_tree(dut, tree, x, rng)
 
 

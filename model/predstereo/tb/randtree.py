@@ -54,3 +54,25 @@ def boundary_vectors(tree: CompleteTree, base: np.ndarray, with_label: bool = Tr
             rows.append(row)
     return np.array(rows, np.int64).reshape(-1, base.shape[1])
 
+
+
+# A FEATURES = 6 tree (TEXTURE = 1) reads T_L and T_R from the bus's last two features as slots 5 and 6.
+TEXTURE_SLOTS = (5, 6)
+
+
+def bus_slots(features: int) -> list[int]:
+    """The slots a tree's feature bus carries, in bus order: 0..3, then 5 and 6 with FEATURES = 6."""
+    return [0, 1, 2, 3, *(TEXTURE_SLOTS if features == 6 else ())]
+
+
+def with_texture_slots(tree: CompleteTree, x: np.ndarray, rng: np.random.Generator, per_slot: int = 4) -> np.ndarray:
+    """Rows of slots 0..4 with random slots 5 and 6 added, and for up to `per_slot` nodes testing each of
+    them, three rows at its threshold t - 1, t and t + 1."""
+    x = np.column_stack([x, rng.integers(0, THRESHOLD_MAX + 1, (len(x), len(TEXTURE_SLOTS)))])
+    for slot in TEXTURE_SLOTS:
+        for node in np.flatnonzero(tree.node_feature == slot)[:per_slot]:
+            t = int(tree.node_threshold[node])
+            rows = x[:3].copy()
+            rows[:, slot] = np.clip([t - 1, t, t + 1], 0, THRESHOLD_MAX)
+            x = np.concatenate([x, rows])
+    return x
